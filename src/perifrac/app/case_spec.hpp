@@ -1,0 +1,126 @@
+#pragma once
+// The validated content of a case file. The reader (io/case_reader) fills it,
+// applying every default, so that code downstream never sees a missing value.
+// Everything is SI. `source_line` fields let later stages report errors that
+// point back into the file.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "perifrac/core/types.hpp"
+#include "perifrac/geometry/region.hpp"
+
+namespace perifrac {
+
+struct SourceRef {  // where a value came from in the case file
+  int line = 0;
+  int column = 0;
+  std::string key;
+};
+
+enum class SolidModel { lps, pmb };
+enum class InfluenceKind { gaussian, constant, inverse_distance };
+
+struct InfluenceSpec {
+  InfluenceKind kind = InfluenceKind::gaussian;
+  double alpha = 0.4;  // Gaussian width as a fraction of the horizon
+};
+
+struct FractureSpec {
+  enum class Kind { none, energy, toughness, critical_stretch };
+  Kind kind = Kind::none;
+  double value = 0;  // G_c [J/m^2], K_IC [Pa sqrt(m)], or s_c [-]
+};
+
+struct MaterialSpec {
+  std::string name;
+  SolidModel model = SolidModel::lps;
+  double density = 0;
+  // Elastic constants: the reader accepts any two of E, nu, K, G and fills all four
+  // (K, G are 3D bulk and shear moduli; 2D plane strain uses them as such).
+  double youngs_modulus = 0;
+  double poisson_ratio = 0;
+  double bulk_modulus = 0;
+  double shear_modulus = 0;
+  InfluenceSpec influence;
+  FractureSpec fracture;
+  SourceRef source;
+};
+
+struct BodySpec {
+  std::string name;
+  std::string material;  // key into CaseSpec::materials
+  RegionPtr region;
+  bool rigid = false;  // points never move (containers, tubes)
+  Vec3 initial_velocity = Vec3::Zero();
+  SourceRef source;
+};
+
+struct PrecrackSpec {
+  // 2D: a segment from a to b. 3D: a rectangle with corner a and edges edge1, edge2
+  // (the parallelogram a + s e1 + t e2, s,t in [0,1]). No bond crosses it.
+  Vec3 a = Vec3::Zero();
+  Vec3 b = Vec3::Zero();
+  Vec3 edge1 = Vec3::Zero();
+  Vec3 edge2 = Vec3::Zero();
+  SourceRef source;
+};
+
+struct BoundarySpec {
+  std::string name;  // used for reaction-force columns
+  RegionPtr region;
+  std::string body;  // empty: every body
+  // Per component: fixed (displacement held at zero, velocity zero) or prescribed velocity.
+  bool fixed[3] = {false, false, false};
+  std::optional<double> velocity[3];
+  // Body force density [N/m^3] applied to the region's points, ramped linearly
+  // from 0 to full over ramp_steps steps (0 = at once).
+  Vec3 body_force = Vec3::Zero();
+  long ramp_steps = 0;
+  bool no_fail = false;  // bonds of points in this region never break
+  SourceRef source;
+};
+
+struct ProbeSpec {
+  std::string name;
+  Vec3 point = Vec3::Zero();
+  std::string field;  // displacement | velocity | damage (vector fields write every component)
+  SourceRef source;
+};
+
+struct TimeSpec {
+  std::optional<double> dt;  // if absent, safety_factor * stable dt
+  double safety_factor = 0.8;
+  std::optional<double> end_time;
+  std::optional<long> steps;  // exactly one of end_time / steps is set after reading
+};
+
+struct OutputSpec {
+  long frame_every = 0;   // steps between VTU frames (0: only first and last)
+  long series_every = 0;  // steps between CSV rows (0: same as frame_every)
+  std::vector<std::string> fields;  // empty: all
+};
+
+struct CaseSpec {
+  std::string file;  // path of the case file as given
+  int dimension = 2;
+  double thickness = 1.0;  // 2D only [m]
+  double spacing = 0;      // lattice spacing dx [m]
+  double lattice_angle_deg = 0;  // 2D lattice rotation
+  Vec3 lattice_origin = Vec3::Zero();
+  double horizon_factor = 3.0;  // delta = horizon_factor * spacing
+  bool partial_volumes = true;
+  std::map<std::string, MaterialSpec> materials;
+  std::vector<BodySpec> bodies;
+  std::vector<PrecrackSpec> precracks;
+  std::vector<BoundarySpec> boundaries;
+  std::vector<ProbeSpec> probes;
+  Vec3 gravity = Vec3::Zero();
+  double damping = 0;  // velocity-proportional damping coefficient [1/s]
+  TimeSpec time;
+  OutputSpec output;
+  double horizon() const { return horizon_factor * spacing; }
+};
+
+}  // namespace perifrac

@@ -1,0 +1,19 @@
+#pragma once
+// The `perifrac` subcommands, as functions returning the process exit code:
+// 0 success, 2 bad input, 3 numerical failure, 1 anything else.
+#include <string>
+#include <vector>
+
+namespace perifrac {
+
+struct RunOptions {
+  std::string case_path;
+  std::string output_dir;  // empty: beside the case, named after it
+  std::vector<std::string> overrides;
+  int threads = 0;  // 0: OpenMP default
+};
+
+int run_command(const RunOptions& options);
+int check_command(const RunOptions& options);
+
+}  // namespace perifrac

@@ -1,0 +1,35 @@
+// The `perifrac` command: `run` and `check` a case file.
+#include <CLI/CLI.hpp>
+
+#include "perifrac/app/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"perifrac: coupled total- and semi-Lagrangian peridynamics"};
+  app.set_version_flag("--version", std::string("perifrac ") + PERIFRAC_VERSION);
+  app.require_subcommand(1);
+
+  perifrac::RunOptions options;
+  auto add_common = [&options](CLI::App* command) {
+    command->add_option("case", options.case_path, "case file (YAML)")->required();
+    command->add_option("--set", options.overrides, "override a case value: key.path=value")
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    command->add_option("--threads", options.threads, "OpenMP threads (default: all cores)")
+        ->check(CLI::PositiveNumber);
+  };
+  CLI::App* run = app.add_subcommand("run", "run a case");
+  add_common(run);
+  run->add_option("-o,--output", options.output_dir,
+                  "output folder (default: beside the case, named after it)");
+  CLI::App* check = app.add_subcommand("check", "validate a case and print its size, without running");
+  add_common(check);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    const int code = app.exit(error);
+    return code == 0 ? 0 : 2;
+  }
+  if (run->parsed()) return perifrac::run_command(options);
+  return perifrac::check_command(options);
+}

@@ -1,0 +1,267 @@
+// Drives a Simulation: output folder, frames, time series, probes, summary,
+// and the mapping of errors to exit codes.
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "perifrac/app/commands.hpp"
+#include "perifrac/app/progress.hpp"
+#include "perifrac/app/simulation.hpp"
+#include "perifrac/core/error.hpp"
+#include "perifrac/io/atomic_file.hpp"
+#include "perifrac/io/case_reader.hpp"
+#include "perifrac/io/series_writer.hpp"
+#include "perifrac/io/vtu_writer.hpp"
+
+namespace fs = std::filesystem;
+
+namespace perifrac {
+
+namespace {
+
+const char* kAxes = "xyz";
+
+template <int D>
+struct ProbeColumns {
+  std::string field;
+  Index point = 0;
+};
+
+template <int D>
+class CaseRunner {
+ public:
+  CaseRunner(Simulation<D>& sim, std::string out_dir, std::string stem)
+      : sim_(sim), out_(std::move(out_dir)), stem_(std::move(stem)),
+        pvd_((fs::path(out_) / (stem_ + ".pvd")).string()) {}
+
+  int run(const RunOptions& options, std::string resolved_yaml);
+
+ private:
+  std::vector<std::string> series_columns();
+  void add_series_row();
+  void write_frame();
+  void write_summary(const std::string& status, const std::string& message, double wall);
+
+  Simulation<D>& sim_;
+  std::string out_;
+  std::string stem_;
+  PvdSeries pvd_;
+  std::unique_ptr<SeriesWriter> series_;
+  std::vector<ProbeColumns<D>> probes_;
+  long frames_ = 0;
+};
+
+template <int D>
+std::vector<std::string> CaseRunner<D>::series_columns() {
+  std::vector<std::string> columns = {"step",        "time",           "kinetic_energy",
+                                      "strain_energy", "external_work", "total_energy",
+                                      "max_damage",  "broken_bonds"};
+  for (const auto& bc : sim_.boundaries().boundaries())
+    if (bc.has_constraint())
+      for (int d = 0; d < D; ++d) columns.push_back(fmt::format("reaction_{}_{}", bc.name, kAxes[d]));
+  const auto& points = sim_.points();
+  for (const ProbeSpec& probe : sim_.spec().probes) {
+    ProbeColumns<D> columns_of_probe;
+    columns_of_probe.field = probe.field;
+    double best = 1e300;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      double dist = 0;
+      for (int d = 0; d < D; ++d) dist += std::pow(points.reference[i][d] - probe.point[d], 2);
+      if (dist < best) {
+        best = dist;
+        columns_of_probe.point = static_cast<Index>(i);
+      }
+    }
+    if (probe.field == "damage") {
+      columns.push_back(probe.name + "_damage");
+    } else {
+      const char prefix = probe.field == "velocity" ? 'v' : 'u';
+      for (int d = 0; d < D; ++d) columns.push_back(fmt::format("{}_{}{}", probe.name, prefix, kAxes[d]));
+    }
+    probes_.push_back(columns_of_probe);
+  }
+  return columns;
+}
+
+template <int D>
+void CaseRunner<D>::add_series_row() {
+  const EnergyReport energy = sim_.energies();
+  // 2D quantities are per the case's thickness already (volumes carry it).
+  std::vector<double> row = {static_cast<double>(sim_.step_index()), sim_.time(), energy.kinetic,
+                             energy.strain, energy.external_work, energy.total(), sim_.max_damage(),
+                             static_cast<double>(sim_.broken_bond_halves() / 2)};
+  for (const auto& bc : sim_.boundaries().boundaries())
+    if (bc.has_constraint()) {
+      const Vec<D> reaction = sim_.boundaries().reaction(bc, sim_.points());
+      for (int d = 0; d < D; ++d) row.push_back(reaction[d]);
+    }
+  const auto& points = sim_.points();
+  for (const auto& probe : probes_) {
+    if (probe.field == "damage") {
+      row.push_back(points.damage[probe.point]);
+    } else {
+      for (int d = 0; d < D; ++d)
+        row.push_back(probe.field == "velocity"
+                          ? points.velocity[probe.point][d]
+                          : points.position[probe.point][d] - points.reference[probe.point][d]);
+    }
+  }
+  series_->add_row(row);
+}
+
+template <int D>
+void CaseRunner<D>::write_frame() {
+  const auto& points = sim_.points();
+  std::vector<double> xyz(points.size() * 3, 0.0);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int d = 0; d < D; ++d) xyz[3 * i + d] = points.position[i][d];
+  const std::string name = fmt::format("frames/{}_{:06d}.vtu", stem_, frames_++);
+  write_vtu((fs::path(out_) / name).string(), static_cast<long>(points.size()), xyz,
+            sim_.output_fields());
+  pvd_.add(sim_.time(), name);
+}
+
+template <int D>
+void CaseRunner<D>::write_summary(const std::string& status, const std::string& message,
+                                  double wall) {
+  nlohmann::json summary;
+  summary["status"] = status;
+  if (!message.empty()) summary["message"] = message;
+  summary["dimension"] = D;
+  summary["points"] = sim_.points().size();
+  summary["bonds"] = sim_.bond_pairs();
+  summary["steps"] = sim_.step_index();
+  summary["dt"] = sim_.dt();
+  summary["stable_dt"] = sim_.stable_dt();
+  summary["time"] = sim_.time();
+  summary["horizon"] = sim_.spec().horizon();
+  summary["wall_seconds"] = wall;
+  summary["threads"] = omp_get_max_threads();
+  summary["point_steps_per_second"] =
+      wall > 0 ? static_cast<double>(sim_.points().size()) * static_cast<double>(sim_.step_index()) / wall
+               : 0.0;
+  summary["memory_bytes"] = sim_.memory_bytes();
+  summary["max_damage"] = sim_.max_damage();
+  summary["broken_bonds"] = sim_.broken_bond_halves() / 2;
+  summary["frames"] = frames_;
+  nlohmann::json bodies = nlohmann::json::array();
+  for (const auto& body : sim_.body_summaries())
+    bodies.push_back({{"name", body.name}, {"points", body.points}, {"bonds", body.bonds}});
+  summary["bodies"] = bodies;
+  write_file_atomically((fs::path(out_) / "summary.json").string(), summary.dump(2) + "\n");
+}
+
+template <int D>
+int CaseRunner<D>::run(const RunOptions& options, std::string resolved_yaml) {
+  (void)options;
+  fs::create_directories(fs::path(out_) / "frames");
+  write_file_atomically((fs::path(out_) / "case.resolved.yaml").string(), resolved_yaml);
+  const OutputSpec& output = sim_.spec().output;
+  const long total = sim_.total_steps();
+  const long frame_every = output.frame_every > 0 ? output.frame_every : total;
+  long series_every = output.series_every > 0 ? output.series_every : frame_every;
+  if (output.series_every == 0 && output.frame_every == 0) series_every = std::max(1L, total / 200);
+  series_ = std::make_unique<SeriesWriter>((fs::path(out_) / "series.csv").string(), series_columns());
+
+  if (sim_.dt() > sim_.stable_dt())
+    fmt::print(stderr, "perifrac: warning: dt = {:.4g} s exceeds the estimated stable step {:.4g} s\n",
+               sim_.dt(), sim_.stable_dt());
+  fmt::print(stderr, "perifrac: {} points, {} bonds, dt = {:.4g} s, {} steps, {} threads -> {}\n",
+             sim_.points().size(), sim_.bond_pairs(), sim_.dt(), total, omp_get_max_threads(), out_);
+  Progress progress(total, stderr);
+  try {
+    sim_.initialise();
+    write_frame();
+    add_series_row();
+    while (sim_.step_index() < total) {
+      sim_.step();
+      const long step = sim_.step_index();
+      if (step % series_every == 0 || step == total) add_series_row();
+      if (step % frame_every == 0 || step == total) {
+        write_frame();
+        series_->flush();
+      }
+      progress.update(step, sim_.time());
+    }
+  } catch (const NumericalError& error) {
+    fmt::print(stderr, "\nperifrac: error: {}\n", error.what());
+    series_->flush();
+    write_summary("failed", error.what(), progress.elapsed_seconds());
+    return 3;
+  }
+  progress.finish(sim_.step_index(), sim_.time());
+  series_->flush();
+  write_summary("completed", "", progress.elapsed_seconds());
+  return 0;
+}
+
+std::string default_output_dir(const std::string& case_path) {
+  const fs::path path(case_path);
+  return (path.parent_path() / path.stem()).string();
+}
+
+template <int D>
+int run_dimension(const CaseSpec& spec, const RunOptions& options) {
+  Simulation<D> sim(spec);
+  const std::string out = options.output_dir.empty() ? default_output_dir(options.case_path)
+                                                     : options.output_dir;
+  CaseRunner<D> runner(sim, out, fs::path(options.case_path).stem().string());
+  return runner.run(options, resolved_case_yaml(spec));
+}
+
+template <int D>
+int check_dimension(const CaseSpec& spec) {
+  Simulation<D> sim(spec);
+  fmt::print("case: {} ({}D{})\n", spec.file, D,
+             D == 2 ? fmt::format(", plane strain, thickness {} m", spec.thickness) : "");
+  fmt::print("spacing {:.6g} m, horizon {:.6g} m ({} x spacing)\n", spec.spacing, spec.horizon(),
+             spec.horizon_factor);
+  for (const auto& body : sim.body_summaries())
+    fmt::print("body {:<16} {:>10} points {:>12} bonds\n", body.name, body.points, body.bonds);
+  fmt::print("total            {:>10} points {:>12} bonds\n", sim.points().size(), sim.bond_pairs());
+  for (const auto& law : sim.laws())
+    fmt::print("material {}: critical stretch {}\n", law.name,
+               law.critical_stretch > 0 ? fmt::format("{:.6g}", law.critical_stretch) : "none (unbreakable)");
+  fmt::print("stable dt {:.6g} s, dt {:.6g} s{}, {} steps\n", sim.stable_dt(), sim.dt(),
+             sim.dt() > sim.stable_dt() ? " (EXCEEDS the stable step)" : "", sim.total_steps());
+  fmt::print("estimated memory {:.1f} MiB ({:.0f} bytes per point)\n",
+             static_cast<double>(sim.memory_bytes()) / (1024.0 * 1024.0),
+             static_cast<double>(sim.memory_bytes()) / std::max<double>(1, static_cast<double>(sim.points().size())));
+  return 0;
+}
+
+template <typename Body>
+int with_error_handling(const RunOptions& options, Body&& body) {
+  try {
+    if (options.threads > 0) omp_set_num_threads(options.threads);
+    const CaseSpec spec = read_case(options.case_path, options.overrides);
+    return body(spec);
+  } catch (const InputError& error) {
+    fmt::print(stderr, "{}\n", error.what());
+    return 2;
+  } catch (const NumericalError& error) {
+    fmt::print(stderr, "perifrac: error: {}\n", error.what());
+    return 3;
+  } catch (const std::exception& error) {
+    fmt::print(stderr, "perifrac: error: {}\n", error.what());
+    return 1;
+  }
+}
+
+}  // namespace
+
+int run_command(const RunOptions& options) {
+  return with_error_handling(options, [&](const CaseSpec& spec) {
+    return spec.dimension == 2 ? run_dimension<2>(spec, options) : run_dimension<3>(spec, options);
+  });
+}
+
+int check_command(const RunOptions& options) {
+  return with_error_handling(options, [&](const CaseSpec& spec) {
+    return spec.dimension == 2 ? check_dimension<2>(spec) : check_dimension<3>(spec);
+  });
+}
+
+}  // namespace perifrac

@@ -1,0 +1,321 @@
+#include "perifrac/app/simulation.hpp"
+
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include <fmt/format.h>
+#include <memory>
+#include <numbers>
+
+#include "perifrac/core/error.hpp"
+#include "perifrac/geometry/lattice.hpp"
+#include "perifrac/neighbors/bond_builder.hpp"
+#include "perifrac/neighbors/cell_grid.hpp"
+
+namespace perifrac {
+
+namespace {
+template <int D>
+Vec<D> from3(const Vec3& v) {
+  Vec<D> out;
+  for (int d = 0; d < D; ++d) out[d] = v[d];
+  return out;
+}
+}  // namespace
+
+template <int D>
+Simulation<D>::Simulation(const CaseSpec& spec) : spec_(spec), solid_(laws_, D) {
+  std::map<std::string, int> material_index;
+  for (const auto& [name, material] : spec_.materials) {
+    material_index[name] = static_cast<int>(laws_.size());
+    laws_.push_back(make_material_law(material, D, spec_.horizon(), spec_.thickness));
+  }
+  build_points();
+  boundaries_.resolve(spec_, body_names_, points_);
+  BondBuildOptions options;
+  options.horizon = spec_.horizon();
+  options.spacing = spec_.spacing;
+  options.lattice_angle_rad = spec_.lattice_angle_deg * std::numbers::pi / 180.0;
+  options.partial_volumes = spec_.partial_volumes;
+  bonds_ = build_bonds<D>(points_, laws_, spec_.precracks, options);
+
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    auto& summary = body_summaries_[points_.body[i]];
+    summary.bonds += bonds_.offset[i + 1] - bonds_.offset[i];
+  }
+  for (auto& summary : body_summaries_) summary.bonds /= 2;
+
+  stable_dt_ = estimate_stable_dt();
+  dt_ = spec_.time.dt ? *spec_.time.dt : spec_.time.safety_factor * stable_dt_;
+  if (spec_.time.steps)
+    total_steps_ = *spec_.time.steps;
+  else
+    total_steps_ = static_cast<long>(std::ceil(*spec_.time.end_time / dt_ - 1e-9));
+}
+
+template <int D>
+void Simulation<D>::build_points() {
+  LatticeSpec lattice;
+  lattice.dimension = D;
+  lattice.spacing = spec_.spacing;
+  lattice.angle_rad = spec_.lattice_angle_deg * std::numbers::pi / 180.0;
+  lattice.origin = spec_.lattice_origin;
+  const double cell_volume =
+      D == 3 ? std::pow(spec_.spacing, 3) : spec_.spacing * spec_.spacing * spec_.thickness;
+
+  std::map<std::string, int> material_index;
+  {
+    int k = 0;
+    for (const auto& entry : spec_.materials) material_index[entry.first] = k++;
+  }
+  std::vector<Vec3> nodes;
+  std::vector<int> node_body;
+  for (std::size_t b = 0; b < spec_.bodies.size(); ++b) {
+    const BodySpec& body = spec_.bodies[b];
+    std::vector<Vec3> filled;
+    try {
+      filled = fill_region(*body.region, lattice);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(spec_.file, body.source.line, body.source.column, body.source.key + ".region",
+                       e.what());
+    }
+    if (filled.empty())
+      throw InputError(spec_.file, body.source.line, body.source.column, body.source.key + ".region",
+                       "body '" + body.name + "' holds no lattice point (region smaller than the spacing?)");
+    nodes.insert(nodes.end(), filled.begin(), filled.end());
+    node_body.insert(node_body.end(), filled.size(), static_cast<int>(b));
+    body_names_.push_back(body.name);
+    body_summaries_.push_back({body.name, static_cast<long>(filled.size()), 0});
+  }
+
+  const std::size_t n = nodes.size();
+  points_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const BodySpec& body = spec_.bodies[node_body[i]];
+    const int material = material_index.at(body.material);
+    points_.global_id[i] = static_cast<std::int64_t>(i);
+    points_.body[i] = node_body[i];
+    points_.material[i] = material;
+    points_.flags[i] = body.rigid ? kRigid : 0;
+    points_.reference[i] = from3<D>(nodes[i]);
+    points_.position[i] = points_.reference[i];
+    points_.velocity[i] = body.rigid ? Vec<D>::Zero() : from3<D>(body.initial_velocity);
+    points_.volume[i] = cell_volume;
+    points_.density[i] = laws_[material].density;
+  }
+  // Sort by cell so that families are close in memory.
+  CellGrid<D> grid(points_.reference, spec_.horizon());
+  points_.permute(grid.sorted_order());
+}
+
+template <int D>
+double Simulation<D>::estimate_stable_dt() const {
+  // Silling & Askari (2005): dt_i = sqrt(2 rho / sum_j V_j C_ij), C_ij the bond's
+  // stiffness d(pair force density)/d(extension): PMB c omega / |xi|; LPS omega (B/m_i + B/m_j).
+  const long n = static_cast<long>(points_.size());
+  double dt_min = std::numeric_limits<double>::infinity();
+#pragma omp parallel for reduction(min : dt_min)
+  for (long i = 0; i < n; ++i) {
+    const std::int64_t begin = bonds_.offset[i], end = bonds_.offset[i + 1];
+    if (begin == end) continue;
+    const MaterialLaw& law = laws_[points_.material[i]];
+    double stiffness = 0;
+    for (std::int64_t k = begin; k < end; ++k) {
+      const Index j = bonds_.partner[k];
+      const double r0 = (points_.reference[j] - points_.reference[i]).norm();
+      double c = 0;
+      if (law.model == SolidModel::pmb) {
+        c = law.pmb_c * bonds_.weight[k] / r0;
+      } else {
+        const double mi = points_.weighted_volume[i], mj = points_.weighted_volume[j];
+        c = bonds_.weight[k] * (law.lps_b / mi + laws_[points_.material[j]].lps_b / mj +
+                                std::abs(law.lps_a) * law.dilatation_factor / mi);
+      }
+      stiffness += c * points_.volume[j];
+    }
+    if (stiffness > 0) dt_min = std::min(dt_min, std::sqrt(2.0 * points_.density[i] / stiffness));
+  }
+  return dt_min;
+}
+
+template <int D>
+void Simulation<D>::compute_forces(bool allow_breaking) {
+  broken_halves_ += solid_.compute(points_, bonds_, allow_breaking);
+  solid_.update_damage(points_, bonds_);
+}
+
+template <int D>
+void Simulation<D>::apply_loads() {
+  const long n = static_cast<long>(points_.size());
+  const Vec<D> g = from3<D>(spec_.gravity);
+  const double c = spec_.damping;
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    const double rho = points_.density[i];
+    points_.force[i] = points_.internal_force[i] + rho * g - (c * rho) * points_.velocity[i];
+  }
+  boundaries_.add_body_forces(points_, step_);
+}
+
+template <int D>
+double Simulation<D>::external_power() const {
+  // Power of everything but the bonds: loads on free components, support reactions
+  // (minus the bond force) on held components.
+  double power = 0;
+  const long n = static_cast<long>(points_.size());
+  for (long i = 0; i < n; ++i) {
+    if (points_.flags[i] & kRigid) continue;
+    for (int d = 0; d < D; ++d) {
+      const double load = (points_.flags[i] & fixed_flag(d))
+                              ? -points_.internal_force[i][d]
+                              : points_.force[i][d] - points_.internal_force[i][d];
+      power += load * points_.velocity[i][d] * points_.volume[i];
+    }
+  }
+  return power;
+}
+
+template <int D>
+void Simulation<D>::initialise() {
+  compute_forces(true);
+  apply_loads();
+  boundaries_.enforce_velocity(points_);
+  last_power_ = external_power();
+}
+
+template <int D>
+void Simulation<D>::step() {
+  const long n = static_cast<long>(points_.size());
+  const double half = 0.5 * dt_;
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    if (points_.flags[i] & kRigid) continue;
+    points_.velocity[i] += (half / points_.density[i]) * points_.force[i];
+  }
+  boundaries_.enforce_velocity(points_);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    if (points_.flags[i] & kRigid) continue;
+    points_.position[i] += dt_ * points_.velocity[i];
+  }
+  ++step_;
+  time_ += dt_;
+  compute_forces(true);
+  apply_loads();
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    if (points_.flags[i] & kRigid) continue;
+    points_.velocity[i] += (half / points_.density[i]) * points_.force[i];
+  }
+  boundaries_.enforce_velocity(points_);
+  const double power = external_power();
+  external_work_ += half * (last_power_ + power);
+  last_power_ = power;
+  check_state();
+}
+
+template <int D>
+void Simulation<D>::check_state() const {
+  // A point that is not finite, or that moved more than a spacing in one step,
+  // means the explicit scheme has gone unstable.
+  const long n = static_cast<long>(points_.size());
+  const double limit = spec_.spacing / dt_;
+  long bad = -1;
+  int cause = 0;
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    const double speed2 = points_.velocity[i].squaredNorm();
+    const bool nan = !std::isfinite(speed2) || !std::isfinite(points_.position[i].squaredNorm());
+    if (nan || speed2 > limit * limit) {
+#pragma omp critical
+      if (bad < 0 || i < bad) {
+        bad = i;
+        cause = nan ? 1 : 2;
+      }
+    }
+  }
+  if (bad >= 0) {
+    const std::string where = fmt::format(" (point id {}, body '{}', at [{}])",
+                                          points_.global_id[bad],
+                                          body_names_[points_.body[bad]], [&] {
+                                            std::string s;
+                                            for (int d = 0; d < D; ++d)
+                                              s += fmt::format("{}{:.6g}", d ? ", " : "",
+                                                               points_.reference[bad][d]);
+                                            return s;
+                                          }());
+    throw NumericalError(step_, time_, points_.global_id[bad],
+                         (cause == 1 ? "position or velocity is not finite"
+                                     : "moved more than one spacing in a step (time step too "
+                                       "large or the model blew up)") +
+                             where);
+  }
+}
+
+template <int D>
+std::vector<double> Simulation<D>::strain_energy_density() const {
+  std::vector<double> w;
+  solid_.energy_density(points_, bonds_, w);
+  return w;
+}
+
+template <int D>
+EnergyReport Simulation<D>::energies() const {
+  EnergyReport report;
+  const std::vector<double> w = strain_energy_density();
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    const double mass = points_.density[i] * points_.volume[i];
+    report.kinetic += 0.5 * mass * points_.velocity[i].squaredNorm();
+    report.strain += w[i] * points_.volume[i];
+  }
+  report.external_work = external_work_;
+  return report;
+}
+
+template <int D>
+double Simulation<D>::max_damage() const {
+  double m = 0;
+  for (double d : points_.damage) m = std::max(m, d);
+  return m;
+}
+
+template <int D>
+FieldRegistry Simulation<D>::output_fields() const {
+  FieldRegistry registry;
+  const auto& p = points_;
+  auto vector_field = [&registry](std::string name, const std::vector<Vec<D>>& values) {
+    registry.add({std::move(name), 3, [&values](long i, double* out) {
+                    for (int d = 0; d < 3; ++d) out[d] = d < D ? values[i][d] : 0.0;
+                  }});
+  };
+  registry.add({"displacement", 3, [&p](long i, double* out) {
+                  for (int d = 0; d < 3; ++d)
+                    out[d] = d < D ? p.position[i][d] - p.reference[i][d] : 0.0;
+                }});
+  vector_field("velocity", p.velocity);
+  vector_field("force_density", p.internal_force);
+  registry.add({"damage", 1, [&p](long i, double* out) { out[0] = p.damage[i]; }});
+  registry.add({"dilatation", 1, [&p](long i, double* out) { out[0] = p.dilatation[i]; }});
+  auto energy = std::make_shared<std::vector<double>>(strain_energy_density());
+  registry.add({"strain_energy_density", 1,
+                [energy](long i, double* out) { out[0] = (*energy)[i]; }});
+  registry.add({"volume", 1, [&p](long i, double* out) { out[0] = p.volume[i]; }});
+  registry.add({"density", 1, [&p](long i, double* out) { out[0] = p.density[i]; }});
+  registry.add({"material", 1, [&p](long i, double* out) { out[0] = p.material[i]; }, true});
+  registry.add({"body", 1, [&p](long i, double* out) { out[0] = p.body[i]; }, true});
+  registry.add({"id", 1, [&p](long i, double* out) { out[0] = static_cast<double>(p.global_id[i]); },
+                true});
+  registry.add({"constrained", 1,
+                [&p](long i, double* out) {
+                  out[0] = ((p.flags[i] & (kFixedX | kFixedY | kFixedZ)) ? 1 : 0) +
+                           ((p.flags[i] & kRigid) ? 2 : 0);
+                },
+                true});
+  return registry;
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace perifrac

@@ -1,0 +1,91 @@
+#pragma once
+// Simulation owns all state of one case: points, bonds, materials, boundary
+// conditions and the clock. It knows nothing of files; app/run_case drives it
+// and writes the output.
+#include <string>
+#include <vector>
+
+#include "perifrac/app/case_spec.hpp"
+#include "perifrac/bc/boundary_set.hpp"
+#include "perifrac/io/field_registry.hpp"
+#include "perifrac/model/point_store.hpp"
+#include "perifrac/neighbors/bond_family.hpp"
+#include "perifrac/solid/material_law.hpp"
+#include "perifrac/solid/solid_forces.hpp"
+
+namespace perifrac {
+
+struct BodySummary {
+  std::string name;
+  long points = 0;
+  long bonds = 0;  // bond pairs (each counted once)
+};
+
+struct EnergyReport {
+  double kinetic = 0;
+  double strain = 0;
+  double external_work = 0;  // work done on the system by supports, body forces, gravity, damping
+  double total() const { return kinetic + strain - external_work; }
+};
+
+template <int D>
+class Simulation {
+ public:
+  explicit Simulation(const CaseSpec& spec);
+
+  // Evaluates forces at the initial configuration; called once before step().
+  void initialise();
+  // One velocity-Verlet step. Throws NumericalError if the state goes unstable.
+  void step();
+  // Recomputes bond forces (and breaks bonds if allowed) at the current positions.
+  void compute_forces(bool allow_breaking = true);
+
+  const CaseSpec& spec() const { return spec_; }
+  PointStore<D>& points() { return points_; }
+  const PointStore<D>& points() const { return points_; }
+  BondFamilies& bonds() { return bonds_; }
+  const std::vector<MaterialLaw>& laws() const { return laws_; }
+  const std::vector<BodySummary>& body_summaries() const { return body_summaries_; }
+  const BoundarySet<D>& boundaries() const { return boundaries_; }
+
+  long step_index() const { return step_; }
+  double time() const { return time_; }
+  double dt() const { return dt_; }
+  double stable_dt() const { return stable_dt_; }
+  long total_steps() const { return total_steps_; }
+  long broken_bond_halves() const { return broken_halves_; }
+  long bond_pairs() const { return static_cast<long>(bonds_.bonds() / 2); }
+  std::size_t memory_bytes() const { return points_.bytes() + bonds_.bytes(); }
+
+  EnergyReport energies() const;
+  std::vector<double> strain_energy_density() const;
+  double max_damage() const;
+  FieldRegistry output_fields() const;
+
+ private:
+  void build_points();
+  double estimate_stable_dt() const;
+  void apply_loads();
+  double external_power() const;
+  void check_state() const;
+
+  CaseSpec spec_;
+  std::vector<MaterialLaw> laws_;
+  std::vector<double> density_of_material_;
+  PointStore<D> points_;
+  BondFamilies bonds_;
+  BoundarySet<D> boundaries_;
+  SolidForces<D> solid_;
+  std::vector<BodySummary> body_summaries_;
+  std::vector<std::string> body_names_;
+  long step_ = 0;
+  double time_ = 0;
+  double dt_ = 0;
+  double stable_dt_ = 0;
+  long total_steps_ = 0;
+  long broken_halves_ = 0;
+  double external_work_ = 0;
+  double last_power_ = 0;
+};
+
+}  // namespace perifrac

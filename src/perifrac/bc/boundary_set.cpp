@@ -1,0 +1,88 @@
+#include "perifrac/bc/boundary_set.hpp"
+
+#include "perifrac/core/error.hpp"
+
+namespace perifrac {
+
+namespace {
+template <int D>
+Vec3 to3(const Vec<D>& v) {
+  Vec3 out = Vec3::Zero();
+  for (int d = 0; d < D; ++d) out[d] = v[d];
+  return out;
+}
+}  // namespace
+
+template <int D>
+void BoundarySet<D>::resolve(const CaseSpec& spec, const std::vector<std::string>& body_names,
+                             PointStore<D>& points) {
+  boundaries_.clear();
+  const double tolerance = 1e-9 * spec.spacing;
+  for (const BoundarySpec& bc : spec.boundaries) {
+    ResolvedBoundary<D> resolved;
+    resolved.name = bc.name;
+    int body_filter = -1;
+    if (!bc.body.empty()) {
+      for (std::size_t b = 0; b < body_names.size(); ++b)
+        if (body_names[b] == bc.body) body_filter = static_cast<int>(b);
+      if (body_filter < 0)
+        throw InputError(spec.file, bc.source.line, bc.source.column, bc.source.key + ".body",
+                         "unknown body '" + bc.body + "'");
+    }
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (body_filter >= 0 && points.body[i] != body_filter) continue;
+      if (bc.region->contains(to3<D>(points.reference[i]), D, tolerance))
+        resolved.points.push_back(static_cast<Index>(i));
+    }
+    if (resolved.points.empty())
+      throw InputError(spec.file, bc.source.line, bc.source.column, bc.source.key + ".region",
+                       "boundary condition '" + bc.name + "' selects no point");
+    for (int d = 0; d < D; ++d) {
+      if (bc.fixed[d]) resolved.constrained[d] = true;
+      if (bc.velocity[d]) {
+        resolved.constrained[d] = true;
+        resolved.velocity[d] = *bc.velocity[d];
+      }
+      resolved.body_force[d] = bc.body_force[d];
+    }
+    resolved.ramp_steps = bc.ramp_steps;
+    for (Index i : resolved.points) {
+      for (int d = 0; d < D; ++d)
+        if (resolved.constrained[d]) points.flags[i] |= fixed_flag(d);
+      if (bc.no_fail) points.flags[i] |= kNoFail;
+    }
+    boundaries_.push_back(std::move(resolved));
+  }
+}
+
+template <int D>
+void BoundarySet<D>::enforce_velocity(PointStore<D>& points) const {
+  for (const auto& bc : boundaries_) {
+    if (!bc.has_constraint()) continue;
+    for (Index i : bc.points)
+      for (int d = 0; d < D; ++d)
+        if (bc.constrained[d]) points.velocity[i][d] = bc.velocity[d];
+  }
+}
+
+template <int D>
+void BoundarySet<D>::add_body_forces(PointStore<D>& points, long step) const {
+  for (const auto& bc : boundaries_) {
+    if (!bc.has_body_force()) continue;
+    const Vec<D> b = bc.body_force * bc.ramp(step);
+    for (Index i : bc.points) points.force[i] += b;
+  }
+}
+
+template <int D>
+Vec<D> BoundarySet<D>::reaction(const ResolvedBoundary<D>& boundary,
+                                const PointStore<D>& points) const {
+  Vec<D> total = Vec<D>::Zero();
+  for (Index i : boundary.points) total -= points.internal_force[i] * points.volume[i];
+  return total;
+}
+
+template class BoundarySet<2>;
+template class BoundarySet<3>;
+
+}  // namespace perifrac

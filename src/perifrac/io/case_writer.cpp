@@ -1,0 +1,161 @@
+// resolved_case_yaml: the CaseSpec written back as a case file with every
+// default explicit. Written by hand rather than with YAML::Emitter so that the
+// layout is stable and numbers use the shortest exact form.
+#include <fmt/format.h>
+
+#include <iterator>
+#include <stdexcept>
+
+#include "perifrac/io/case_reader.hpp"
+#include "perifrac/io/case_regions.hpp"
+#include "perifrac/io/case_yaml_util.hpp"
+
+namespace perifrac {
+
+namespace {
+
+using namespace case_detail;
+
+std::string region_text(const RegionPtr& region, int dimension, const std::string& what) {
+  if (!region) throw std::invalid_argument(fmt::format("resolved_case_yaml: {} has no region", what));
+  return region_yaml(*region, dimension);
+}
+
+const char* model_name(SolidModel m) { return m == SolidModel::lps ? "lps" : "pmb"; }
+
+const char* influence_name(InfluenceKind k) {
+  switch (k) {
+    case InfluenceKind::gaussian: return "gaussian";
+    case InfluenceKind::constant: return "constant";
+    case InfluenceKind::inverse_distance: return "inverse_distance";
+  }
+  return "gaussian";
+}
+
+const char* fracture_key(FractureSpec::Kind k) {
+  switch (k) {
+    case FractureSpec::Kind::energy: return "fracture_energy";
+    case FractureSpec::Kind::toughness: return "fracture_toughness";
+    case FractureSpec::Kind::critical_stretch: return "critical_stretch";
+    case FractureSpec::Kind::none: break;
+  }
+  return nullptr;
+}
+
+// One line of output.
+template <class... Args>
+void put(std::string& out, fmt::format_string<Args...> format, Args&&... args) {
+  fmt::format_to(std::back_inserter(out), format, std::forward<Args>(args)...);
+  out += '\n';
+}
+
+}  // namespace
+
+std::string resolved_case_yaml(const CaseSpec& spec) {
+  const int dim = spec.dimension;
+  std::string out;
+  const auto num = yaml_number;
+  const auto vec = [dim](const Vec3& v) { return yaml_vector(v, dim); };
+
+  put(out, "# Resolved case: every value explicit, defaults included.");
+  // The path may hold any character; only a comment, so keep it on one line.
+  std::string source = spec.file;
+  for (char& c : source)
+    if (c == '\n' || c == '\r') c = ' ';
+  put(out, "# Source: {}", source);
+  put(out, "dimension: {}", dim);
+  if (dim == 2) put(out, "thickness: {}", num(spec.thickness));
+  put(out, "discretization:");
+  put(out, "  spacing: {}", num(spec.spacing));
+  put(out, "  horizon: {}", num(spec.horizon_factor));
+  if (dim == 2) put(out, "  lattice_angle: {}", num(spec.lattice_angle_deg));
+  put(out, "  lattice_origin: {}", vec(spec.lattice_origin));
+  put(out, "  partial_volumes: {}", spec.partial_volumes);
+
+  put(out, "materials:");
+  for (const auto& [name, m] : spec.materials) {
+    put(out, "  {}:", yaml_string(name));
+    put(out, "    model: {}", model_name(m.model));
+    put(out, "    density: {}", num(m.density));
+    // E and nu are the canonical pair: the reader derives K and G from them.
+    put(out, "    youngs_modulus: {}", num(m.youngs_modulus));
+    put(out, "    poisson_ratio: {}", num(m.poisson_ratio));
+    put(out, "    # derived: bulk_modulus {}, shear_modulus {}", num(m.bulk_modulus),
+         num(m.shear_modulus));
+    put(out, "    influence: {}", influence_name(m.influence.kind));
+    if (m.influence.kind == InfluenceKind::gaussian)
+      put(out, "    influence_alpha: {}", num(m.influence.alpha));
+    if (const char* key = fracture_key(m.fracture.kind))
+      put(out, "    {}: {}", key, num(m.fracture.value));
+    else
+      put(out, "    # no fracture criterion: bonds never break");
+  }
+
+  put(out, "bodies:");
+  for (const BodySpec& b : spec.bodies) {
+    put(out, "  - name: {}", yaml_string(b.name));
+    put(out, "    material: {}", yaml_string(b.material));
+    put(out, "    region: {}", region_text(b.region, dim, "body " + b.name));
+    put(out, "    rigid: {}", b.rigid);
+    put(out, "    initial_velocity: {}", vec(b.initial_velocity));
+  }
+
+  put(out, "{}", spec.precracks.empty() ? "precracks: []" : "precracks:");
+  for (const PrecrackSpec& p : spec.precracks) {
+    if (dim == 2)
+      put(out, "  - segment: [{}, {}]", vec(p.a), vec(p.b));
+    else
+      put(out, "  - rectangle: {{corner: {}, edge1: {}, edge2: {}}}", vec(p.a), vec(p.edge1),
+           vec(p.edge2));
+  }
+
+  put(out, "{}", spec.boundaries.empty() ? "boundary_conditions: []" : "boundary_conditions:");
+  for (const BoundarySpec& bc : spec.boundaries) {
+    put(out, "  - name: {}", yaml_string(bc.name));
+    put(out, "    region: {}", region_text(bc.region, dim, "boundary condition " + bc.name));
+    if (bc.body.empty())
+      put(out, "    # body: (not set: every body)");
+    else
+      put(out, "    body: {}", yaml_string(bc.body));
+    std::vector<std::string> fixed, velocity;
+    for (int i = 0; i < dim; ++i) {
+      const std::string axis(1, "xyz"[i]);
+      if (bc.fixed[i]) fixed.push_back(axis);
+      if (bc.velocity[i]) velocity.push_back(fmt::format("{}: {}", axis, num(*bc.velocity[i])));
+    }
+    put(out, "    fixed: [{}]", join(fixed, ", "));
+    put(out, "    velocity: {{{}}}", join(velocity, ", "));
+    put(out, "    body_force: {}", vec(bc.body_force));
+    put(out, "    ramp_steps: {}", bc.ramp_steps);
+    put(out, "    no_fail: {}", bc.no_fail);
+  }
+
+  put(out, "gravity: {}", vec(spec.gravity));
+  put(out, "damping: {}", num(spec.damping));
+
+  put(out, "{}", spec.probes.empty() ? "probes: []" : "probes:");
+  for (const ProbeSpec& p : spec.probes) {
+    put(out, "  - name: {}", yaml_string(p.name));
+    put(out, "    point: {}", vec(p.point));
+    put(out, "    field: {}", yaml_string(p.field));
+  }
+
+  put(out, "time:");
+  if (spec.time.steps) put(out, "  steps: {}", *spec.time.steps);
+  if (spec.time.end_time) put(out, "  end_time: {}", num(*spec.time.end_time));
+  if (spec.time.dt)
+    put(out, "  dt: {}", num(*spec.time.dt));
+  else
+    put(out, "  # dt: (not set: safety_factor x stable time step)");
+  put(out, "  safety_factor: {}", num(spec.time.safety_factor));
+
+  put(out, "output:");
+  put(out, "  frame_every: {}", spec.output.frame_every);
+  put(out, "  series_every: {}", spec.output.series_every);
+  std::vector<std::string> fields;
+  for (const std::string& f : spec.output.fields) fields.push_back(yaml_string(f));
+  put(out, "  fields: [{}]", join(fields, ", "));
+  return out;
+}
+
+}  // namespace perifrac

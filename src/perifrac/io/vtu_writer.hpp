@@ -1,0 +1,27 @@
+#pragma once
+// VTK XML UnstructuredGrid (.vtu) frames of points (VTK_VERTEX cells) and a
+// ParaView collection (.pvd) indexing them by time. Both written atomically.
+#include <string>
+#include <vector>
+
+#include "perifrac/io/field_registry.hpp"
+
+namespace perifrac {
+
+// positions: 3 doubles per point (x, y, z). Fields are evaluated for i in [0, count).
+void write_vtu(const std::string& path, long count, const std::vector<double>& positions,
+               const FieldRegistry& registry);
+
+// Keeps the list of frames written so far; each add() rewrites the .pvd whole.
+class PvdSeries {
+ public:
+  explicit PvdSeries(std::string pvd_path) : path_(std::move(pvd_path)) {}
+  // `vtu_file` relative to the .pvd's directory.
+  void add(double time, const std::string& vtu_file);
+
+ private:
+  std::string path_;
+  std::vector<std::pair<double, std::string>> frames_;
+};
+
+}  // namespace perifrac

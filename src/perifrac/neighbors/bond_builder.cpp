@@ -1,0 +1,179 @@
+#include "perifrac/neighbors/bond_builder.hpp"
+
+#include <cmath>
+#include <algorithm>
+#include <array>
+#include <map>
+#include <mutex>
+
+#include "perifrac/neighbors/cell_grid.hpp"
+
+namespace perifrac {
+
+namespace {
+
+// Length of the chord of a ball of radius R at distance^2 `rho2` from its centre
+// line, clipped to [lo, hi].
+double clipped_chord(double rho2, double radius, double lo, double hi) {
+  const double h2 = radius * radius - rho2;
+  if (h2 <= 0) return 0;
+  const double h = std::sqrt(h2);
+  return std::max(0.0, std::min(hi, h) - std::max(lo, -h));
+}
+
+Vec3 to3(const Vec<2>& v) { return Vec3(v[0], v[1], 0); }
+Vec3 to3(const Vec<3>& v) { return v; }
+
+double orient(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+
+}  // namespace
+
+template <>
+double partial_volume_share<2>(const Vec<2>& xi, double horizon, double spacing) {
+  const double h = 0.5 * spacing;
+  if (xi.norm() + h * std::sqrt(2.0) <= horizon) return 1.0;
+  // Integrate the chord of the disc over strips of the cell in x.
+  constexpr int strips = 400;
+  double area = 0;
+  for (int k = 0; k < strips; ++k) {
+    const double x = xi[0] - h + (k + 0.5) * spacing / strips;
+    area += clipped_chord(x * x, horizon, xi[1] - h, xi[1] + h);
+  }
+  return area / strips / spacing;
+}
+
+template <>
+double partial_volume_share<3>(const Vec<3>& xi, double horizon, double spacing) {
+  const double h = 0.5 * spacing;
+  if (xi.norm() + h * std::sqrt(3.0) <= horizon) return 1.0;
+  constexpr int samples = 80;
+  double volume = 0;
+  for (int a = 0; a < samples; ++a) {
+    const double x = xi[0] - h + (a + 0.5) * spacing / samples;
+    for (int b = 0; b < samples; ++b) {
+      const double y = xi[1] - h + (b + 0.5) * spacing / samples;
+      volume += clipped_chord(x * x + y * y, horizon, xi[2] - h, xi[2] + h);
+    }
+  }
+  return volume / (samples * samples) / spacing;
+}
+
+bool bond_crosses_precrack(const Vec3& p, const Vec3& q, const PrecrackSpec& crack, int dimension) {
+  if (dimension == 2) {
+    const double o1 = orient(crack.a, crack.b, p);
+    const double o2 = orient(crack.a, crack.b, q);
+    if (!(o1 * o2 < 0)) return false;  // both on one side (or one on the crack line)
+    const double o3 = orient(p, q, crack.a);
+    const double o4 = orient(p, q, crack.b);
+    return o3 * o4 <= 0;
+  }
+  const Vec3 normal = crack.edge1.cross(crack.edge2);
+  const double sp = normal.dot(p - crack.a);
+  const double sq = normal.dot(q - crack.a);
+  if (!(sp * sq < 0)) return false;
+  const Vec3 hit = p + (q - p) * (sp / (sp - sq));
+  // Coordinates of the hit in the (edge1, edge2) frame.
+  const Vec3 rel = hit - crack.a;
+  const double e11 = crack.edge1.dot(crack.edge1), e12 = crack.edge1.dot(crack.edge2),
+               e22 = crack.edge2.dot(crack.edge2);
+  const double r1 = rel.dot(crack.edge1), r2 = rel.dot(crack.edge2);
+  const double det = e11 * e22 - e12 * e12;
+  const double s = (r1 * e22 - r2 * e12) / det;
+  const double t = (r2 * e11 - r1 * e12) / det;
+  return s >= 0 && s <= 1 && t >= 0 && t <= 1;
+}
+
+template <int D>
+BondFamilies build_bonds(PointStore<D>& points, const std::vector<MaterialLaw>& laws,
+                         const std::vector<PrecrackSpec>& precracks,
+                         const BondBuildOptions& options) {
+  const long n = static_cast<long>(points.size());
+  const double horizon = options.horizon;
+  // With partial volumes the family holds every point whose cell overlaps the
+  // horizon; without, the points whose centre lies within it.
+  // (Lattice sums, docs/models.md: this reproduces the continuum deviatoric
+  // response to about 1-2 % for omega = 1 and 1/r, where centres-only families
+  // with shares are 4-12 % off.)
+  const double reach = options.partial_volumes ? 0.5 * options.spacing * std::sqrt(double(D)) : 0.0;
+  const double search = (horizon + reach) * (1 + 1e-9);
+  CellGrid<D> grid(points.reference, search);
+
+  // Partial-volume shares depend only on the offset in lattice units: cache them.
+  Mat<D> to_lattice = Mat<D>::Identity();
+  if constexpr (D == 2) {
+    const double c = std::cos(options.lattice_angle_rad), s = std::sin(options.lattice_angle_rad);
+    to_lattice << c, s, -s, c;
+  }
+  std::map<std::array<long, D>, double> share_cache;
+  std::mutex cache_mutex;
+  auto share_of = [&](const Vec<D>& xi) {
+    if (!options.partial_volumes) return 1.0;
+    if (xi.norm() + 0.5 * options.spacing * std::sqrt(double(D)) <= horizon) return 1.0;
+    // The share is invariant under reflections and permutations of the lattice
+    // axes: key the cache on the sorted absolute offsets so that every member of
+    // a symmetry class gets the bit-identical share (lattice symmetry of the sums).
+    Vec<D> local = (to_lattice * xi).cwiseAbs();
+    std::sort(local.data(), local.data() + D);
+    std::array<long, D> key;
+    for (int d = 0; d < D; ++d) key[d] = std::lround(local[d] / options.spacing * 1e6);
+    {
+      std::lock_guard lock(cache_mutex);
+      auto it = share_cache.find(key);
+      if (it != share_cache.end()) return it->second;
+    }
+    const double value = partial_volume_share<D>(local, horizon, options.spacing);
+    std::lock_guard lock(cache_mutex);
+    share_cache[key] = value;
+    return value;
+  };
+
+  std::vector<std::vector<Index>> partners(n);
+  std::vector<std::vector<float>> weights(n);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (long i = 0; i < n; ++i) {
+    if (points.flags[i] & kRigid) continue;
+    const Vec<D>& xi_pos = points.reference[i];
+    const MaterialLaw& law = laws[points.material[i]];
+    grid.for_each_within(xi_pos, search, [&](Index j) {
+      if (j == i || points.body[j] != points.body[i] || (points.flags[j] & kRigid)) return;
+      const Vec<D> xi = points.reference[j] - xi_pos;
+      for (const auto& crack : precracks)
+        if (bond_crosses_precrack(to3(xi_pos), to3(points.reference[j]), crack, D)) return;
+      const double r = xi.norm();
+      const double share = share_of(xi);
+      if (share <= 0) return;
+      partners[i].push_back(j);
+      weights[i].push_back(static_cast<float>(law.influence(r) * share));
+    });
+  }
+
+  BondFamilies bonds;
+  bonds.offset.assign(n + 1, 0);
+  for (long i = 0; i < n; ++i) bonds.offset[i + 1] = bonds.offset[i] + static_cast<long>(partners[i].size());
+  const auto total = static_cast<std::size_t>(bonds.offset[n]);
+  bonds.partner.resize(total);
+  bonds.weight.resize(total);
+  bonds.intact.assign(total, 1);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    std::int64_t k = bonds.offset[i];
+    double m = 0;
+    for (std::size_t b = 0; b < partners[i].size(); ++b, ++k) {
+      const Index j = partners[i][b];
+      bonds.partner[k] = j;
+      bonds.weight[k] = weights[i][b];
+      m += weights[i][b] * (points.reference[j] - points.reference[i]).squaredNorm() * points.volume[j];
+    }
+    points.weighted_volume[i] = m;
+  }
+  return bonds;
+}
+
+template BondFamilies build_bonds<2>(PointStore<2>&, const std::vector<MaterialLaw>&,
+                                     const std::vector<PrecrackSpec>&, const BondBuildOptions&);
+template BondFamilies build_bonds<3>(PointStore<3>&, const std::vector<MaterialLaw>&,
+                                     const std::vector<PrecrackSpec>&, const BondBuildOptions&);
+
+}  // namespace perifrac

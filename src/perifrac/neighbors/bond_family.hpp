@@ -1,0 +1,41 @@
+#pragma once
+// Bond families of the total-Lagrangian solid, built once from reference
+// positions and stored as CSR. A bond i-j appears in both families; each half
+// is updated only by its own point, so sweeps need no atomics. Both halves see
+// bit-identical stretches and therefore break in the same step.
+#include <cstdint>
+#include <vector>
+
+#include "perifrac/core/types.hpp"
+
+namespace perifrac {
+
+struct BondFamilies {
+  std::vector<std::int64_t> offset;  // size points + 1
+  std::vector<Index> partner;
+  std::vector<float> weight;  // omega(|xi|) * beta (partial-volume share); V_j is applied in the loop
+  std::vector<std::uint8_t> intact;  // 1 intact, 0 broken (irreversible)
+
+  std::size_t points() const { return offset.empty() ? 0 : offset.size() - 1; }
+  std::size_t bonds() const { return partner.size(); }
+  std::size_t bytes() const {
+    return offset.capacity() * sizeof(std::int64_t) + partner.capacity() * sizeof(Index) +
+           weight.capacity() * sizeof(float) + intact.capacity();
+  }
+};
+
+struct Precrack;  // fwd
+
+struct BondBuildOptions {
+  double horizon = 0;
+  double spacing = 0;
+  double lattice_angle_rad = 0;  // 2D: the lattice frame, for the partial-volume cells
+  bool partial_volumes = true;
+};
+
+// Share of the lattice cell (side `spacing`, axis-aligned in the lattice frame)
+// centred at offset xi that lies inside the ball of radius `horizon`.
+template <int D>
+double partial_volume_share(const Vec<D>& xi_lattice_frame, double horizon, double spacing);
+
+}  // namespace perifrac

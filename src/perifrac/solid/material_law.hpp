@@ -1,0 +1,57 @@
+#pragma once
+// A material reduced to the constants the bond loops need. Derived once from the
+// case (elastic constants, influence function, dimension, horizon, fracture
+// criterion); the loops never see the case.
+#include <string>
+
+#include "perifrac/app/case_spec.hpp"
+#include "perifrac/solid/influence.hpp"
+
+namespace perifrac {
+
+struct MaterialLaw {
+  std::string name;
+  SolidModel model = SolidModel::lps;
+  Influence influence;
+  double density = 0;
+  double bulk_modulus = 0;    // 3D K
+  double shear_modulus = 0;   // mu
+  double youngs_modulus = 0;
+  double poisson_ratio = 0;
+  // LPS scalar-state coefficients, with t = (omega/m) [A theta |xi| + B e]:
+  //   3D: A = 3K - 5 mu, B = 15 mu;  2D plane strain: A = 2 (kappa2 - 2 mu), B = 8 mu.
+  double lps_a = 0;
+  double lps_b = 0;
+  double dilatation_factor = 3;  // theta = (factor/m) sum omega |xi| e V  (3 in 3D, 2 in 2D)
+  double dilatation_modulus = 0; // K (3D) or kappa2 = lambda + mu (2D plane strain)
+  // PMB micromodulus per unit influence, f = c omega s; calibrated so that an
+  // isotropic expansion stores the continuum energy.
+  double pmb_c = 0;
+  double weighted_volume_continuum = 0;  // m of a full horizon (for the stretch calibration)
+  double fracture_energy = 0;            // G_c, 0 when given as s_c or unbreakable
+  double critical_stretch = 0;           // s_c; <= 0 means bonds never break
+};
+
+// dimension 2 = plane strain with the given thickness (volumes are area x thickness).
+MaterialLaw make_material_law(const MaterialSpec& spec, int dimension, double horizon,
+                              double thickness);
+
+// Critical stretch from a fracture energy by the energy argument: the work to
+// break every bond crossing a unit area at stretch s_c equals G_c (see docs/models.md).
+double critical_stretch_from_energy(const MaterialLaw& law, int dimension, double horizon,
+                                    double fracture_energy);
+
+// Radial integral  int_0^delta f(r) dr  by composite Simpson (f smooth on (0, delta]).
+template <typename F>
+double integrate_radial(F&& f, double horizon, int intervals = 4000) {
+  const double h = horizon / intervals;
+  double sum = 0;
+  for (int k = 0; k <= intervals; ++k) {
+    const double r = k == 0 ? 1e-12 * horizon : k * h;
+    const double weight = (k == 0 || k == intervals) ? 1.0 : (k % 2 ? 4.0 : 2.0);
+    sum += weight * f(r);
+  }
+  return sum * h / 3.0;
+}
+
+}  // namespace perifrac

@@ -1,0 +1,40 @@
+#pragma once
+// The bond loops of the total-Lagrangian solid (LPS and PMB). The constitutive
+// constants come from MaterialLaw; the dispatch on the model happens once per
+// point, never per bond.
+#include <vector>
+
+#include "perifrac/model/point_store.hpp"
+#include "perifrac/neighbors/bond_family.hpp"
+#include "perifrac/solid/material_law.hpp"
+
+namespace perifrac {
+
+template <int D>
+class SolidForces {
+ public:
+  SolidForces(const std::vector<MaterialLaw>& laws, int dimension)
+      : laws_(laws), dimension_(dimension) {}
+
+  // Breaks overstretched bonds (when allowed), computes the dilatation and
+  // writes points.internal_force. Returns the number of bond halves broken.
+  long compute(PointStore<D>& points, BondFamilies& bonds, bool allow_breaking);
+
+  // Strain energy density of each point [J/m^3] at the current configuration
+  // (uses the dilatation of the last compute()).
+  void energy_density(const PointStore<D>& points, const BondFamilies& bonds,
+                      std::vector<double>& out) const;
+
+  // Damage (Eq. 12) of the points whose families changed since the last call.
+  void update_damage(PointStore<D>& points, const BondFamilies& bonds);
+  void mark_all_damage_dirty(std::size_t n) { damage_dirty_.assign(n, 1); }
+
+ private:
+  const std::vector<MaterialLaw>& laws_;
+  int dimension_;
+  std::vector<double> coeff_a_;  // LPS: A theta / m
+  std::vector<double> coeff_b_;  // LPS: B / m;  PMB: c
+  std::vector<std::uint8_t> damage_dirty_;
+};
+
+}  // namespace perifrac

@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per test folder; every *.cpp in it is part of that executable.
+foreach(kind unit verification)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*.cpp)
+  if(sources)
+    add_executable(${kind}_tests ${sources})
+    target_link_libraries(${kind}_tests PRIVATE perifrac_lib GTest::gtest GTest::gtest_main)
+    target_compile_options(${kind}_tests PRIVATE ${PERIFRAC_WARNINGS})
+    target_compile_definitions(${kind}_tests PRIVATE
+      PERIFRAC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PERIFRAC_BINARY="$<TARGET_FILE:perifrac>")
+    add_dependencies(${kind}_tests perifrac)
+    gtest_discover_tests(${kind}_tests PROPERTIES LABELS ${kind} DISCOVERY_TIMEOUT 60)
+  endif()
+endforeach()
+
+# Python-level checks of the command's output (VTK reads the VTU).
+add_test(NAME vtu_opens_in_vtk
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/output/check_vtu.py
+                 $<TARGET_FILE:perifrac> ${CMAKE_SOURCE_DIR}/examples/plate_tension.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/vtu_check)
+set_tests_properties(vtu_opens_in_vtk PROPERTIES LABELS output)

@@ -1,0 +1,22 @@
+# expect: 20 boundary_conditions.1.name
+dimension: 2
+discretization:
+  spacing: 0.001
+materials:
+  rock:
+    density: 2500
+    youngs_modulus: 1e10
+    poisson_ratio: 0.2
+bodies:
+  - name: plate
+    material: rock
+    region: {box: {min: [0, 0], max: [0.1, 0.1]}}
+time:
+  steps: 10
+boundary_conditions:
+  - name: clamp
+    region: {box: {min: [0, 0], max: [0.1, 0.001]}}
+    fixed: [x, y]
+  - name: clamp
+    region: {box: {min: [0, 0.099], max: [0.1, 0.1]}}
+    velocity: {y: 0.01}

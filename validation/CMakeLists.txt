@@ -1,0 +1,11 @@
+# Every validation/NAME/check runs at CI size under the label `validation`.
+file(GLOB cases LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${cases})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/check)
+    get_filename_component(name ${dir} NAME)
+    add_test(NAME validation_${name}
+             COMMAND ${dir}/check --out ${CMAKE_CURRENT_BINARY_DIR}/${name}
+                     --perifrac $<TARGET_FILE:perifrac>)
+    set_tests_properties(validation_${name} PROPERTIES LABELS validation TIMEOUT 1500)
+  endif()
+endforeach()
