@@ -7,11 +7,15 @@ foreach(kind unit verification)
   if(sources)
     add_executable(${kind}_tests ${sources})
     target_link_libraries(${kind}_tests PRIVATE perifrac_lib GTest::gtest GTest::gtest_main)
-    target_compile_options(${kind}_tests PRIVATE ${PERIFRAC_WARNINGS})
+    # -Wno-restrict: GCC 12 false positive in std::string concatenation (GCC bug 105329).
+    target_compile_options(${kind}_tests PRIVATE ${PERIFRAC_WARNINGS} -Wno-restrict)
     target_compile_definitions(${kind}_tests PRIVATE
       PERIFRAC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PERIFRAC_BINARY="$<TARGET_FILE:perifrac>")
     add_dependencies(${kind}_tests perifrac)
-    gtest_discover_tests(${kind}_tests PROPERTIES LABELS ${kind} DISCOVERY_TIMEOUT 60)
+    # One thread per test: ctest runs tests side by side on a 2-core machine, and
+    # oversubscribed OpenMP threads spin-wait each other to a crawl.
+    gtest_discover_tests(${kind}_tests PROPERTIES LABELS ${kind} ENVIRONMENT OMP_NUM_THREADS=1
+                         DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
 
@@ -20,4 +24,4 @@ add_test(NAME vtu_opens_in_vtk
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/output/check_vtu.py
                  $<TARGET_FILE:perifrac> ${CMAKE_SOURCE_DIR}/examples/plate_tension.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/vtu_check)
-set_tests_properties(vtu_opens_in_vtk PROPERTIES LABELS output)
+set_tests_properties(vtu_opens_in_vtk PROPERTIES LABELS output ENVIRONMENT OMP_NUM_THREADS=1)

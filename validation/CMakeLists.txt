@@ -6,6 +6,7 @@ foreach(dir ${cases})
     add_test(NAME validation_${name}
              COMMAND ${dir}/check --out ${CMAKE_CURRENT_BINARY_DIR}/${name}
                      --perifrac $<TARGET_FILE:perifrac>)
-    set_tests_properties(validation_${name} PROPERTIES LABELS validation TIMEOUT 1500)
+    set_tests_properties(validation_${name} PROPERTIES LABELS validation TIMEOUT 1500
+                         ENVIRONMENT OMP_NUM_THREADS=1)
   endif()
 endforeach()
