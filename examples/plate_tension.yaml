@@ -23,15 +23,17 @@ boundary_conditions:
   - name: bottom
     region: {box: {min: [0, 0], max: [0.1, 0.003]}}
     fixed: [x, y]
+    no_fail: true            # grips do not break
   - name: top
     region: {box: {min: [0, 0.047], max: [0.1, 0.05]}}
-    velocity: {x: 0, y: 2.0}
+    velocity: {x: 0, y: 1.0}
+    no_fail: true
 probes:
   - name: notch_tip
     point: [0.01, 0.025]
     field: damage
 time:
-  end_time: 4.0e-4
+  end_time: 8.0e-4
 output:
-  frame_every: 500
+  frame_every: 250
   series_every: 25
