@@ -3,7 +3,7 @@
 
     check_vtu.py PERIFRAC_BINARY CASE_YAML WORKDIR
 
-Runs `PERIFRAC_BINARY run CASE_YAML -o WORKDIR/out --set time.steps=20`, then
+Runs `PERIFRAC_BINARY run CASE_YAML -o WORKDIR/out --set time.end_time=6e-6` (about 20 steps), then
 reads WORKDIR/out/<case-stem>.pvd, opens every frame it lists with
 vtkXMLUnstructuredGridReader and checks, per frame:
   * the point count equals summary.json's "points", one VTK_VERTEX cell each;
@@ -48,7 +48,7 @@ def run_case(binary: str, case: Path, out: Path, chk: Checker) -> bool:
     # nothing, so start from an empty one.
     if out.exists():
         shutil.rmtree(out)
-    cmd = [binary, "run", str(case), "-o", str(out), "--set", "time.steps=20"]
+    cmd = [binary, "run", str(case), "-o", str(out), "--set", "time.end_time=6e-6", "--set", "output.frame_every=5"]
     print("running:", " ".join(cmd), flush=True)
     try:
         proc = subprocess.run(cmd, capture_output=True, text=True, timeout=RUN_TIMEOUT_S)

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "perifrac/core/error.hpp"
 #include "perifrac/io/case_elastic.hpp"
@@ -101,6 +102,7 @@ bodies:
       union:
         - {box: {min: [0, 0, 0], max: [0.1, 0.05, 0.02]}}
         - {cylinder: {center: [0.05, 0.05, 0], radius: 0.01, length_min: 0, length_max: 0.02}}
+    initial_displacement_gradient: [[1e-6, 0, 0], [0, 0, 2e-6], [0, 2e-6, -0.5e-6]]
   - name: pipe
     material: glass
     region: {tube: {center: [0.3, 0, 0], inner_radius: 0.01, outer_radius: 0.015,
@@ -265,6 +267,11 @@ TEST(CaseReader, Full3D) {
   EXPECT_DOUBLE_EQ(glass.fracture.value, 0.75e6);
 
   const RegionPtr& block = s.bodies[0].region;
+  ASSERT_TRUE(s.bodies[0].initial_displacement_gradient.has_value());
+  Mat<3> h;
+  h << 1e-6, 0, 0, 0, 0, 2e-6, 0, 2e-6, -0.5e-6;  // rows as written
+  EXPECT_EQ(*s.bodies[0].initial_displacement_gradient, h);
+  EXPECT_EQ(s.bodies[0].initial_displacement_origin, Vec3::Zero());  // default
   EXPECT_TRUE(block->contains(Vec3(0.05, 0.055, 0.01), 3));  // in the cylinder part
   EXPECT_FALSE(block->contains(Vec3(0.05, 0.065, 0.01), 3));
   const auto& pipe = shape_of<CylinderShape>(s.bodies[1].region);
@@ -303,6 +310,7 @@ TEST(CaseReader, DefaultsAreFilled) {
   EXPECT_EQ(s.bodies[0].name, "body0");
   EXPECT_FALSE(s.bodies[0].rigid);
   EXPECT_EQ(s.bodies[0].initial_velocity, Vec3::Zero());
+  EXPECT_FALSE(s.bodies[0].initial_displacement_gradient.has_value());
   EXPECT_TRUE(s.precracks.empty() && s.boundaries.empty() && s.probes.empty());
   EXPECT_EQ(s.gravity, Vec3::Zero());
   EXPECT_DOUBLE_EQ(s.damping, 0);
@@ -342,72 +350,47 @@ void expect_same_region(const RegionPtr& a, const RegionPtr& b) {
   }
 }
 
+// Everything but regions and source positions, as comparable tuples (bit-exact doubles).
+auto key_of(const MaterialSpec& m) {
+  return std::tuple(m.model, m.density, m.youngs_modulus, m.poisson_ratio, m.bulk_modulus,
+                    m.shear_modulus, m.influence.kind, m.influence.alpha, m.fracture.kind,
+                    m.fracture.value);
+}
+auto key_of(const BodySpec& b) {
+  return std::tuple(b.name, b.material, b.rigid, b.initial_velocity,
+                    b.initial_displacement_gradient, b.initial_displacement_origin);
+}
+auto key_of(const PrecrackSpec& p) { return std::tuple(p.a, p.b, p.edge1, p.edge2); }
+auto key_of(const BoundarySpec& c) {
+  return std::tuple(c.name, c.body, c.fixed[0], c.fixed[1], c.fixed[2], c.velocity[0],
+                    c.velocity[1], c.velocity[2], c.body_force, c.ramp_steps, c.no_fail);
+}
+auto key_of(const ProbeSpec& p) { return std::tuple(p.name, p.point, p.field); }
+
+template <class T>
+void expect_same_list(const std::vector<T>& a, const std::vector<T>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(key_of(a[i]), key_of(b[i])) << "entry " << i;
+    if constexpr (requires { a[i].region; }) expect_same_region(a[i].region, b[i].region);
+  }
+}
+
 void expect_same_spec(const CaseSpec& a, const CaseSpec& b) {
-  EXPECT_EQ(a.dimension, b.dimension);
-  EXPECT_EQ(a.thickness, b.thickness);
-  EXPECT_EQ(a.spacing, b.spacing);
-  EXPECT_EQ(a.lattice_angle_deg, b.lattice_angle_deg);
-  EXPECT_EQ(a.lattice_origin, b.lattice_origin);
-  EXPECT_EQ(a.horizon_factor, b.horizon_factor);
-  EXPECT_EQ(a.partial_volumes, b.partial_volumes);
+  EXPECT_EQ(std::tuple(a.dimension, a.thickness, a.spacing, a.lattice_angle_deg, a.lattice_origin,
+                       a.horizon_factor, a.partial_volumes, a.gravity, a.damping),
+            std::tuple(b.dimension, b.thickness, b.spacing, b.lattice_angle_deg, b.lattice_origin,
+                       b.horizon_factor, b.partial_volumes, b.gravity, b.damping));
   ASSERT_EQ(a.materials.size(), b.materials.size());
-  for (const auto& [name, m] : a.materials) {
-    const MaterialSpec& n = b.materials.at(name);
-    EXPECT_EQ(m.model, n.model);
-    EXPECT_EQ(m.density, n.density);
-    EXPECT_EQ(m.youngs_modulus, n.youngs_modulus);
-    EXPECT_EQ(m.poisson_ratio, n.poisson_ratio);
-    EXPECT_EQ(m.bulk_modulus, n.bulk_modulus);
-    EXPECT_EQ(m.shear_modulus, n.shear_modulus);
-    EXPECT_EQ(m.influence.kind, n.influence.kind);
-    EXPECT_EQ(m.influence.alpha, n.influence.alpha);
-    EXPECT_EQ(m.fracture.kind, n.fracture.kind);
-    EXPECT_EQ(m.fracture.value, n.fracture.value);
-  }
-  ASSERT_EQ(a.bodies.size(), b.bodies.size());
-  for (std::size_t i = 0; i < a.bodies.size(); ++i) {
-    EXPECT_EQ(a.bodies[i].name, b.bodies[i].name);
-    EXPECT_EQ(a.bodies[i].material, b.bodies[i].material);
-    EXPECT_EQ(a.bodies[i].rigid, b.bodies[i].rigid);
-    EXPECT_EQ(a.bodies[i].initial_velocity, b.bodies[i].initial_velocity);
-    expect_same_region(a.bodies[i].region, b.bodies[i].region);
-  }
-  ASSERT_EQ(a.precracks.size(), b.precracks.size());
-  for (std::size_t i = 0; i < a.precracks.size(); ++i) {
-    EXPECT_EQ(a.precracks[i].a, b.precracks[i].a);
-    EXPECT_EQ(a.precracks[i].b, b.precracks[i].b);
-    EXPECT_EQ(a.precracks[i].edge1, b.precracks[i].edge1);
-    EXPECT_EQ(a.precracks[i].edge2, b.precracks[i].edge2);
-  }
-  ASSERT_EQ(a.boundaries.size(), b.boundaries.size());
-  for (std::size_t i = 0; i < a.boundaries.size(); ++i) {
-    const BoundarySpec &x = a.boundaries[i], &y = b.boundaries[i];
-    EXPECT_EQ(x.name, y.name);
-    EXPECT_EQ(x.body, y.body);
-    for (int k = 0; k < 3; ++k) {
-      EXPECT_EQ(x.fixed[k], y.fixed[k]);
-      EXPECT_EQ(x.velocity[k], y.velocity[k]);
-    }
-    EXPECT_EQ(x.body_force, y.body_force);
-    EXPECT_EQ(x.ramp_steps, y.ramp_steps);
-    EXPECT_EQ(x.no_fail, y.no_fail);
-    expect_same_region(x.region, y.region);
-  }
-  ASSERT_EQ(a.probes.size(), b.probes.size());
-  for (std::size_t i = 0; i < a.probes.size(); ++i) {
-    EXPECT_EQ(a.probes[i].name, b.probes[i].name);
-    EXPECT_EQ(a.probes[i].point, b.probes[i].point);
-    EXPECT_EQ(a.probes[i].field, b.probes[i].field);
-  }
-  EXPECT_EQ(a.gravity, b.gravity);
-  EXPECT_EQ(a.damping, b.damping);
-  EXPECT_EQ(a.time.dt, b.time.dt);
-  EXPECT_EQ(a.time.safety_factor, b.time.safety_factor);
-  EXPECT_EQ(a.time.end_time, b.time.end_time);
-  EXPECT_EQ(a.time.steps, b.time.steps);
-  EXPECT_EQ(a.output.frame_every, b.output.frame_every);
-  EXPECT_EQ(a.output.series_every, b.output.series_every);
-  EXPECT_EQ(a.output.fields, b.output.fields);
+  for (const auto& [name, m] : a.materials) EXPECT_EQ(key_of(m), key_of(b.materials.at(name)));
+  expect_same_list(a.bodies, b.bodies);
+  expect_same_list(a.precracks, b.precracks);
+  expect_same_list(a.boundaries, b.boundaries);
+  expect_same_list(a.probes, b.probes);
+  EXPECT_EQ(std::tuple(a.time.dt, a.time.safety_factor, a.time.end_time, a.time.steps),
+            std::tuple(b.time.dt, b.time.safety_factor, b.time.end_time, b.time.steps));
+  EXPECT_EQ(std::tuple(a.output.frame_every, a.output.series_every, a.output.fields),
+            std::tuple(b.output.frame_every, b.output.series_every, b.output.fields));
 }
 
 TEST(CaseReader, ResolvedCaseRoundTrips) {
@@ -427,6 +410,65 @@ TEST(CaseReader, ResolvedCaseQuotesOddNames) {
   const CaseSpec back = read(resolved_case_yaml(s));
   EXPECT_EQ(back.probes[0].name, "a: \"b\"");
   EXPECT_EQ(back.probes[1].name, "true");
+}
+
+// kMinimal's body with extra keys (one YAML flow-map fragment each).
+std::string body_case(const std::string& extra, int dimension = 2) {
+  return dimension == 2
+             ? "dimension: 2\ndiscretization: {spacing: 0.5}\n"
+               "materials: {m: {density: 1, youngs_modulus: 1, poisson_ratio: 0}}\n"
+               "bodies: [{material: m, region: {box: {min: [0, 0], max: [1, 1]}}, " + extra + "}]\n"
+               "time: {steps: 0}\n"
+             : "dimension: 3\ndiscretization: {spacing: 0.5}\n"
+               "materials: {m: {density: 1, youngs_modulus: 1, poisson_ratio: 0}}\n"
+               "bodies: [{material: m, region: {box: {min: [0, 0, 0], max: [1, 1, 1]}}, " + extra + "}]\n"
+               "time: {steps: 0}\n";
+}
+
+TEST(CaseReader, InitialDisplacementGradient) {
+  const CaseSpec s = read(body_case("initial_displacement_gradient: [[1e-3, 2e-3], [3e-3, 4e-6]], "
+                                    "initial_displacement_origin: [0.5, -1]"));
+  EXPECT_EQ(*s.time.steps, 0);  // steps: 0 evaluates the initial state only
+  const BodySpec& b = s.bodies[0];
+  ASSERT_TRUE(b.initial_displacement_gradient.has_value());
+  Mat<3> h = Mat<3>::Zero();  // 2D: zero outside the leading 2 x 2 block
+  h << 1e-3, 2e-3, 0, 3e-3, 4e-6, 0, 0, 0, 0;
+  EXPECT_EQ(*b.initial_displacement_gradient, h);
+  EXPECT_EQ(b.initial_displacement_origin, Vec3(0.5, -1, 0));
+  const CaseSpec back = read(resolved_case_yaml(s));
+  EXPECT_EQ(key_of(back.bodies[0]), key_of(b));
+
+  struct Bad {
+    std::string extra, key, message;
+    int dimension = 2;
+  };
+  const Bad cases[] = {
+      {"initial_displacement_gradient: 1e-6", "bodies.0.initial_displacement_gradient", "2 x 2 matrix"},
+      {"initial_displacement_gradient: [[1, 0]]", "bodies.0.initial_displacement_gradient", "got 1 rows"},
+      {"initial_displacement_gradient: [1e-6, 0]", "bodies.0.initial_displacement_gradient.0",
+       "row 0 of the matrix"},
+      {"initial_displacement_gradient: [[1, 0], [0]]", "bodies.0.initial_displacement_gradient.1",
+       "got 1 numbers"},
+      {"initial_displacement_gradient: [[1, 0], [0, x]]", "bodies.0.initial_displacement_gradient.1.1",
+       "expected a number"},
+      {"initial_displacement_gradient: [[1, 0], [0, 1]]", "bodies.0.initial_displacement_gradient",
+       "3 x 3 matrix", 3},
+      {"initial_displacement_gradient: [[-1, 0], [0, 0]]", "bodies.0.initial_displacement_gradient",
+       "inverts the body"},
+      {"initial_displacement_origin: [0, 0]", "bodies.0.initial_displacement_origin",
+       "only with initial_displacement_gradient"},
+      {"initial_displacement_gradient: [[0, 0], [0, 0]], initial_displacement_origin: [0, 0, 0]",
+       "bodies.0.initial_displacement_origin", "vector [x, y]"},
+      {"rigid: true, initial_displacement_gradient: [[0, 0], [0, 0]]",
+       "bodies.0.initial_displacement_gradient", "rigid body"},
+  };
+  for (const Bad& bad : cases) {
+    SCOPED_TRACE(bad.extra);
+    const InputError e = read_error(body_case(bad.extra, bad.dimension));
+    EXPECT_EQ(e.key(), bad.key);
+    EXPECT_EQ(e.line(), 4);
+    EXPECT_NE(std::string(e.what()).find(bad.message), std::string::npos) << e.what();
+  }
 }
 
 TEST(ElasticConstants, AllPairs) {
@@ -524,7 +566,7 @@ TEST(CaseOverrides, ErrorsNameTheOverride) {
       {"dimension.x=1", "dimension.x", "takes a value"},
       {"time.steps", "time.steps", "KEY=VALUE"},
       {"time.steps=[1", "time.steps", "invalid YAML"},
-      {"time.steps=-1", "time.steps", "steps must be >= 1"},
+      {"time.steps=-1", "time.steps", "steps must be >= 0"},
       {"discretization.spacing=abc", "discretization.spacing", "expected a number"},
       {"time={stepz: 1}", "time.stepz", "did you mean 'steps'?"},
       {"materials.rock.model=pmb", "materials.rock.poisson_ratio", "fixed Poisson ratio"},

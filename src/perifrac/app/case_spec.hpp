@@ -54,6 +54,10 @@ struct BodySpec {
   RegionPtr region;
   bool rigid = false;  // points never move (containers, tubes)
   Vec3 initial_velocity = Vec3::Zero();
+  // Homogeneous pre-strain at t = 0: y = X + H (X - X0). Only the leading
+  // dimension x dimension block is used (zero elsewhere in 2D); absent: y = X.
+  std::optional<Mat<3>> initial_displacement_gradient;
+  Vec3 initial_displacement_origin = Vec3::Zero();  // X0; given only with the gradient
   SourceRef source;
 };
 
@@ -93,7 +97,8 @@ struct TimeSpec {
   std::optional<double> dt;  // if absent, safety_factor * stable dt
   double safety_factor = 0.8;
   std::optional<double> end_time;
-  std::optional<long> steps;  // exactly one of end_time / steps is set after reading
+  std::optional<long> steps;  // exactly one of end_time / steps is set after reading;
+                              // 0: evaluate the initial state only
 };
 
 struct OutputSpec {

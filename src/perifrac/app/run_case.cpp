@@ -160,7 +160,8 @@ int CaseRunner<D>::run(const RunOptions& options, std::string resolved_yaml) {
   write_file_atomically((fs::path(out_) / "case.resolved.yaml").string(), resolved_yaml);
   const OutputSpec& output = sim_.spec().output;
   const long total = sim_.total_steps();
-  const long frame_every = output.frame_every > 0 ? output.frame_every : total;
+  // max(1, .): with time.steps 0 the loop never runs, but no interval may be 0.
+  const long frame_every = output.frame_every > 0 ? output.frame_every : std::max(1L, total);
   long series_every = output.series_every > 0 ? output.series_every : frame_every;
   if (output.series_every == 0 && output.frame_every == 0) series_every = std::max(1L, total / 200);
   series_ = std::make_unique<SeriesWriter>((fs::path(out_) / "series.csv").string(), series_columns());

@@ -100,6 +100,10 @@ void Simulation<D>::build_points() {
     points_.flags[i] = body.rigid ? kRigid : 0;
     points_.reference[i] = from3<D>(nodes[i]);
     points_.position[i] = points_.reference[i];
+    if (body.initial_displacement_gradient) {  // pre-strain: y = X + H (X - X0)
+      const Mat<D> h = body.initial_displacement_gradient->template topLeftCorner<D, D>();
+      points_.position[i] += h * (points_.reference[i] - from3<D>(body.initial_displacement_origin));
+    }
     points_.velocity[i] = body.rigid ? Vec<D>::Zero() : from3<D>(body.initial_velocity);
     points_.volume[i] = cell_volume;
     points_.density[i] = laws_[material].density;

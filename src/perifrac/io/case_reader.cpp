@@ -22,8 +22,9 @@ namespace {
 
 using namespace case_detail;
 
-// How close a PMB material's implied Poisson ratio must be to 1/4: loose enough
-// for moduli rounded to ~6 digits, tight enough to catch a genuine mismatch.
+// How close a PMB material's Poisson ratio (given or implied) must be to 1/4:
+// loose enough for rounding in the last digits of the moduli, tight enough to
+// catch a genuine mismatch.
 constexpr double kPmbPoissonTolerance = 1e-6;
 
 // Entries of a map whose keys are among `names`, in file order; the order lets
@@ -264,8 +265,69 @@ class Reader {
       body.region = regions.read(m.require("region"));
       if (auto e = m.get("rigid")) body.rigid = get_bool(ctx_, *e);
       if (auto e = m.get("initial_velocity")) body.initial_velocity = get_vector(ctx_, *e, dim_);
+      read_pre_strain(m, body);
       body.source = ctx_.ref(items[i].key, items[i].path);
       spec_.bodies.push_back(std::move(body));
+    }
+  }
+
+  // A dim_ x dim_ matrix written as a list of rows, [[a, b], [c, d]]; zero outside
+  // the leading block in 2D.
+  Mat<3> get_matrix(const Entry& e) {
+    const std::string expected = fmt::format(
+        "a {0} x {0} matrix {1} (a list of {0} rows of {0} numbers)", dim_,
+        dim_ == 2 ? "[[xx, xy], [yx, yy]]" : "[[xx, xy, xz], [yx, yy, yz], [zx, zy, zz]]");
+    const auto size = static_cast<std::size_t>(dim_);
+    if (is_null(e)) ctx_.fail(e.key, e.path, fmt::format("missing value: expected {}", expected));
+    if (!e.value.IsSequence() || e.value.size() != size)
+      ctx_.fail(e.value, e.path,
+                fmt::format("expected {} for dimension {}, got {}", expected, dim_,
+                            e.value.IsSequence() ? fmt::format("{} rows", e.value.size())
+                                                 : describe(e.value)));
+    Mat<3> h = Mat<3>::Zero();
+    const std::vector<Entry> rows = list_items(ctx_, e);
+    for (std::size_t r = 0; r < size; ++r) {
+      const Entry& row = rows[r];
+      if (!row.value.IsSequence() || row.value.size() != size)
+        ctx_.fail(row.value, row.path,
+                  fmt::format("row {} of the matrix must be a list of {} numbers, got {}{}", r,
+                              dim_,
+                              row.value.IsSequence() ? fmt::format("{} numbers", row.value.size())
+                                                     : describe(row.value),
+                              row.value.IsSequence() ? "" : " (expected " + expected + ")"));
+      for (std::size_t c = 0; c < size; ++c) {
+        YAML::Node item = row.value[c];
+        h(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) =
+            get_number(ctx_, Entry{item, item, fmt::format("{}.{}", row.path, c)});
+      }
+    }
+    return h;
+  }
+
+  // initial_displacement_gradient H and origin X0: y = X + H (X - X0) at t = 0.
+  void read_pre_strain(const MapView& m, BodySpec& body) {
+    if (auto e = m.get("initial_displacement_gradient")) {
+      if (body.rigid)
+        ctx_.fail(e->key, e->path,
+                  "initial_displacement_gradient does not apply to a rigid body (its points "
+                  "never move)");
+      const Mat<3> h = get_matrix(*e);
+      // A deformation that folds the body onto itself has no meaning as a pre-strain.
+      // Fixed-size blocks: closed-form determinants (a dynamic block would go through LU).
+      const Mat<3> f = Mat<3>::Identity() + h;
+      const double jacobian = dim_ == 2 ? f.topLeftCorner<2, 2>().determinant() : f.determinant();
+      if (!(jacobian > 0))
+        ctx_.fail(e->value, e->path,
+                  fmt::format("initial_displacement_gradient inverts the body: det(I + H) = {:.6g}, "
+                              "must be > 0",
+                              jacobian));
+      body.initial_displacement_gradient = h;
+    }
+    if (auto e = m.get("initial_displacement_origin")) {
+      if (!body.initial_displacement_gradient)
+        ctx_.fail(e->key, e->path,
+                  "initial_displacement_origin applies only with initial_displacement_gradient");
+      body.initial_displacement_origin = get_vector(ctx_, *e, dim_);
     }
   }
 
@@ -396,8 +458,9 @@ class Reader {
       ctx_.fail(stop[1].key, stop[1].path, "give exactly one of steps and end_time, not both");
     if (leaf_name(stop[0].path) == "steps") {
       const long steps = get_integer(ctx_, stop[0]);
-      if (steps < 1)
-        ctx_.fail(stop[0].value, stop[0].path, fmt::format("steps must be >= 1, got {}", steps));
+      // 0 is allowed: the run evaluates and writes the initial state only.
+      if (steps < 0)
+        ctx_.fail(stop[0].value, stop[0].path, fmt::format("steps must be >= 0, got {}", steps));
       spec_.time.steps = steps;
     } else {
       spec_.time.end_time = get_positive(ctx_, stop[0]);
@@ -425,7 +488,8 @@ class Reader {
     OutputSpec& out = spec_.output;
     if (auto e = m.get("frame_every")) out.frame_every = non_negative_integer(*e);
     if (auto e = m.get("series_every")) out.series_every = non_negative_integer(*e);
-    // Unset (0) series interval follows the frames; with both 0 it stays 0.
+    // Unset (0) series interval follows the frames; with both 0 it stays 0 and
+    // the run picks the interval (documented in docs/case-file.md).
     if (out.series_every == 0) out.series_every = out.frame_every;
     if (auto e = m.get("fields")) {
       for (const Entry& f : list_items(ctx_, *e)) {

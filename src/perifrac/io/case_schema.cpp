@@ -69,7 +69,8 @@ struct SchemaStore {
                              {"lattice_origin", v}, {"partial_volumes", v}});
 
     body = map_of({{"name", v}, {"material", v}, {"region", &region}, {"rigid", v},
-                   {"initial_velocity", v}});
+                   {"initial_velocity", v}, {"initial_displacement_gradient", v},
+                   {"initial_displacement_origin", v}});
     bodies = collection(SchemaNode::Kind::list, &body, "a list of bodies");
 
     rectangle = map_of({{"corner", v}, {"edge1", v}, {"edge2", v}});

@@ -98,6 +98,15 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
     put(out, "    region: {}", region_text(b.region, dim, "body " + b.name));
     put(out, "    rigid: {}", b.rigid);
     put(out, "    initial_velocity: {}", vec(b.initial_velocity));
+    if (b.initial_displacement_gradient) {
+      std::vector<std::string> rows;
+      for (int r = 0; r < dim; ++r)
+        rows.push_back(yaml_vector(b.initial_displacement_gradient->row(r).transpose(), dim));
+      put(out, "    initial_displacement_gradient: [{}]", join(rows, ", "));
+      put(out, "    initial_displacement_origin: {}", vec(b.initial_displacement_origin));
+    } else {
+      put(out, "    # initial_displacement_gradient: (not set: no pre-strain)");
+    }
   }
 
   put(out, "{}", spec.precracks.empty() ? "precracks: []" : "precracks:");

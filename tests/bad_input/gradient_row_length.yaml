@@ -1,4 +1,4 @@
-# expect: 15 time.steps
+# expect: 16 bodies.0.initial_displacement_gradient.1
 dimension: 2
 discretization:
   spacing: 0.001
@@ -11,5 +11,8 @@ bodies:
   - name: plate
     material: rock
     region: {box: {min: [0, 0], max: [0.1, 0.1]}}
+    initial_displacement_gradient:
+      - [1e-6, 0]
+      - [0, 1e-6, 0]
 time:
   steps: 0

@@ -1,0 +1,16 @@
+# expect: 14 bodies.0.initial_displacement_gradient
+dimension: 2
+discretization:
+  spacing: 0.001
+materials:
+  rock:
+    density: 2500
+    youngs_modulus: 1e10
+    poisson_ratio: 0.2
+bodies:
+  - name: plate
+    material: rock
+    region: {box: {min: [0, 0], max: [0.1, 0.1]}}
+    initial_displacement_gradient: [[1e-6, 0, 0], [0, 1e-6, 0], [0, 0, 1e-6]]
+time:
+  steps: 0

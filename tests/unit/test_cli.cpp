@@ -1,0 +1,265 @@
+// The `perifrac` command as a user runs it: exit codes (0 done, 2 bad input,
+// 3 numerical failure), messages on stderr, and the output folder. Runs the
+// real executable through the shell, with stdout and stderr captured to files.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace perifrac {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Single-quoted for /bin/sh, so that any path survives the shell.
+std::string quote(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+// A fresh folder per test, removed afterwards; the name holds the pid so that
+// parallel ctest processes never share one.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
+    for (char& c : name)
+      if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    path_ = fs::temp_directory_path() / ("perifrac_cli_" + std::to_string(::getpid()) + "_" + name);
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const fs::path& path() const { return path_; }
+  fs::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  fs::path path_;
+};
+
+// Runs `perifrac ARGS --threads 1` (one thread: ctest runs tests side by side, and
+// OpenMP spin-waits badly when the cores are oversubscribed).
+Result perifrac(const std::vector<std::string>& args, const TempDir& dir) {
+  std::string command = quote(PERIFRAC_BINARY);
+  for (const std::string& a : args) command += " " + quote(a);
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  command += " --threads 1 >" + quote(out.string()) + " 2>" + quote(err.string());
+  const int status = std::system(command.c_str());
+  Result r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+nlohmann::json read_json(const fs::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+// A small valid case: 100 points, a pre-strain so that something moves.
+const char* kTinyCase = R"(dimension: 2
+discretization: {spacing: 0.001}
+materials:
+  m: {density: 1000, youngs_modulus: 1e9, poisson_ratio: 0.25}
+bodies:
+  - name: square
+    material: m
+    region: {box: {min: [0, 0], max: [0.01, 0.01]}}
+    initial_displacement_gradient: [[1e-4, 0], [0, 0]]
+boundary_conditions:
+  - {name: left, region: {box: {min: [0, 0], max: [0.001, 0.01]}}, fixed: [x, y]}
+time: {steps: 20}
+output: {frame_every: 10}
+)";
+
+std::vector<fs::path> files_in(const fs::path& dir, const std::string& extension) {
+  std::vector<fs::path> files;
+  if (fs::is_directory(dir))
+    for (const auto& entry : fs::directory_iterator(dir))
+      if (entry.path().extension() == extension) files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// ---- every tests/bad_input file: exit 2, FILE:LINE: on stderr, no output folder ----
+
+struct BadFile {
+  fs::path path;
+  int line = 0;
+};
+
+std::vector<BadFile> bad_files() {
+  std::vector<BadFile> out;
+  for (const fs::path& path : files_in(fs::path(PERIFRAC_SOURCE_DIR) / "tests/bad_input", ".yaml")) {
+    std::ifstream in(path);
+    std::string first, tag;
+    std::getline(in, first);
+    BadFile bad{path, 0};
+    std::istringstream(first) >> tag >> tag >> bad.line;  // "# expect: LINE [KEY]"
+    out.push_back(bad);
+  }
+  return out;
+}
+
+class BadInputCommand : public ::testing::TestWithParam<BadFile> {};
+
+TEST_P(BadInputCommand, ExitsTwoAndNamesTheLine) {
+  const BadFile& bad = GetParam();
+  ASSERT_GT(bad.line, 0) << bad.path << ": first line must be '# expect: LINE [KEY]'";
+  TempDir dir;
+  const Result r = perifrac({"run", bad.path.string(), "-o", (dir / "out").string()}, dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, bad.path.string() + ":" + std::to_string(bad.line) + ":")) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out")) << "a rejected case must not create its output folder";
+}
+
+INSTANTIATE_TEST_SUITE_P(Cli, BadInputCommand, ::testing::ValuesIn(bad_files()),
+                         [](const ::testing::TestParamInfo<BadFile>& param) {
+                           std::string name = param.param.path.stem().string();
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name;
+                         });
+
+TEST(Cli, FindsTheBadInputs) { EXPECT_GE(bad_files().size(), 15u); }
+
+TEST(Cli, CheckRejectsABadCase) {
+  TempDir dir;
+  const fs::path bad = fs::path(PERIFRAC_SOURCE_DIR) / "tests/bad_input/unknown_key.yaml";
+  const Result r = perifrac({"check", bad.string()}, dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, bad.string() + ":")) << r.err;
+}
+
+TEST(Cli, CheckDescribesTheExample) {
+  TempDir dir;
+  const fs::path example = fs::path(PERIFRAC_SOURCE_DIR) / "examples/plate_tension.yaml";
+  const Result r = perifrac({"check", example.string()}, dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "points")) << r.out;
+  EXPECT_TRUE(contains(r.out, "bonds")) << r.out;
+}
+
+TEST(Cli, UnknownOptionIsABadInvocation) {
+  TempDir dir;
+  EXPECT_EQ(perifrac({"run", "--no-such-option"}, dir).code, 2);
+}
+
+TEST(Cli, RunWritesTheOutputFolder) {
+  TempDir dir;
+  write(dir / "tiny.yaml", kTinyCase);
+  const fs::path out = dir / "out";
+  const Result r = perifrac({"run", (dir / "tiny.yaml").string(), "-o", out.string()}, dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::is_regular_file(out / "case.resolved.yaml"));
+  EXPECT_TRUE(fs::is_regular_file(out / "series.csv"));
+  EXPECT_TRUE(fs::is_regular_file(out / "tiny.pvd"));
+  EXPECT_EQ(files_in(out / "frames", ".vtu").size(), 3u);  // steps 0, 10, 20
+  const nlohmann::json summary = read_json(out / "summary.json");
+  for (const char* key : {"points", "bonds", "steps", "dt", "wall_seconds", "point_steps_per_second"})
+    EXPECT_TRUE(summary.contains(key)) << key;
+  EXPECT_EQ(summary.value("status", ""), "completed");
+  EXPECT_EQ(summary.value("points", 0L), 100);
+  EXPECT_EQ(summary.value("steps", 0L), 20);
+
+  // The resolved case reproduces the run.
+  const Result again = perifrac({"run", (out / "case.resolved.yaml").string(), "-o",
+                                 (dir / "again").string()}, dir);
+  ASSERT_EQ(again.code, 0) << again.err;
+  const nlohmann::json second = read_json(dir / "again" / "summary.json");
+  EXPECT_EQ(second["points"], summary["points"]);
+  EXPECT_EQ(second["bonds"], summary["bonds"]);
+}
+
+TEST(Cli, ZeroStepsWritesTheInitialState) {
+  TempDir dir;
+  write(dir / "tiny.yaml", kTinyCase);
+  const fs::path out = dir / "out";
+  const Result r = perifrac({"run", (dir / "tiny.yaml").string(), "-o", out.string(), "--set",
+                             "time.steps=0", "--set", "output.frame_every=0"}, dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(files_in(out / "frames", ".vtu").size(), 1u);
+  const nlohmann::json summary = read_json(out / "summary.json");
+  EXPECT_EQ(summary.value("status", ""), "completed");
+  EXPECT_EQ(summary.value("steps", -1L), 0);
+  // One series row, at t = 0, with the strain energy of the pre-strain in it.
+  std::istringstream series(slurp(out / "series.csv"));
+  std::string header, row, extra;
+  std::getline(series, header);
+  std::getline(series, row);
+  EXPECT_FALSE(std::getline(series, extra) && !extra.empty()) << "one row only";
+  std::istringstream names(header), values(row);
+  std::string name, value;
+  double strain_energy = -1;
+  while (std::getline(names, name, ',') && std::getline(values, value, ','))
+    if (name == "strain_energy") strain_energy = std::stod(value);
+  EXPECT_EQ(row.rfind("0,0,", 0), 0u) << row;  // step 0, t = 0
+  EXPECT_GT(strain_energy, 0) << header << "\n" << row;
+}
+
+TEST(Cli, UnstableTimeStepExitsThree) {
+  TempDir dir;
+  write(dir / "tiny.yaml", kTinyCase);
+  const fs::path out = dir / "out";
+  // dt several times the stable step (about 7e-7 s here): the pre-strain blows up.
+  const Result r = perifrac({"run", (dir / "tiny.yaml").string(), "-o", out.string(), "--set",
+                             "time.dt=3e-6", "--set", "time.steps=500", "--set",
+                             "output.frame_every=1"}, dir);
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_TRUE(contains(r.err, "at step ")) << r.err;
+  EXPECT_TRUE(contains(r.err, "point ")) << r.err;
+  const nlohmann::json summary = read_json(out / "summary.json");
+  EXPECT_EQ(summary.value("status", ""), "failed");
+  EXPECT_TRUE(summary.contains("message"));
+  EXPECT_LT(summary.value("steps", 500L), 500);
+
+  const std::vector<fs::path> frames = files_in(out / "frames", ".vtu");
+  ASSERT_FALSE(frames.empty());
+  const std::string last = slurp(frames.back());
+  EXPECT_EQ(last.rfind("<?xml", 0), 0u) << frames.back();
+  std::string end = last;
+  while (!end.empty() && std::isspace(static_cast<unsigned char>(end.back()))) end.pop_back();
+  EXPECT_TRUE(end.ends_with("</VTKFile>")) << frames.back();
+  // The collection lists exactly the frames on disk, and no temporary file is left.
+  const std::string pvd = slurp(out / "tiny.pvd");
+  for (const fs::path& frame : frames)
+    EXPECT_TRUE(contains(pvd, "frames/" + frame.filename().string())) << frame;
+  for (const auto& entry : fs::recursive_directory_iterator(out))
+    EXPECT_FALSE(contains(entry.path().filename().string(), ".tmp.")) << entry.path();
+}
+
+}  // namespace
+}  // namespace perifrac
