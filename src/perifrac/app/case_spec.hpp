@@ -86,6 +86,18 @@ struct BoundarySpec {
   SourceRef source;
 };
 
+// A mirror plane normal to a coordinate axis: points of every body within reach
+// of the plane are reflected across it as fictitious points that move as the
+// mirror image of their source (the paper's fictitious boundary layers, which
+// remove the surface effect at a symmetry plane). `region`, when set, limits the
+// source points (e.g. a symmetry line that stops where a crack begins).
+struct SymmetryPlaneSpec {
+  int axis = 0;  // 0 = x, 1 = y, 2 = z
+  double position = 0;
+  RegionPtr region;  // null: every point near the plane
+  SourceRef source;
+};
+
 struct ProbeSpec {
   std::string name;
   Vec3 point = Vec3::Zero();
@@ -120,6 +132,7 @@ struct CaseSpec {
   std::vector<BodySpec> bodies;
   std::vector<PrecrackSpec> precracks;
   std::vector<BoundarySpec> boundaries;
+  std::vector<SymmetryPlaneSpec> symmetry_planes;
   std::vector<ProbeSpec> probes;
   Vec3 gravity = Vec3::Zero();
   double damping = 0;  // velocity-proportional damping coefficient [1/s]

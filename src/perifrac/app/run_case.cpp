@@ -66,7 +66,7 @@ std::vector<std::string> CaseRunner<D>::series_columns() {
     ProbeColumns<D> columns_of_probe;
     columns_of_probe.field = probe.field;
     double best = 1e300;
-    for (std::size_t i = 0; i < points.size(); ++i) {
+    for (std::size_t i = 0; i < sim_.real_points(); ++i) {
       double dist = 0;
       for (int d = 0; d < D; ++d) dist += std::pow(points.reference[i][d] - probe.point[d], 2);
       if (dist < best) {
@@ -114,11 +114,13 @@ void CaseRunner<D>::add_series_row() {
 template <int D>
 void CaseRunner<D>::write_frame() {
   const auto& points = sim_.points();
-  std::vector<double> xyz(points.size() * 3, 0.0);
-  for (std::size_t i = 0; i < points.size(); ++i)
+  // Mirror images are not written: the frame shows the real body.
+  const std::size_t count = sim_.real_points();
+  std::vector<double> xyz(count * 3, 0.0);
+  for (std::size_t i = 0; i < count; ++i)
     for (int d = 0; d < D; ++d) xyz[3 * i + d] = points.position[i][d];
   const std::string name = fmt::format("frames/{}_{:06d}.vtu", stem_, frames_++);
-  write_vtu((fs::path(out_) / name).string(), static_cast<long>(points.size()), xyz,
+  write_vtu((fs::path(out_) / name).string(), static_cast<long>(count), xyz,
             sim_.output_fields());
   pvd_.add(sim_.time(), name);
 }
@@ -130,7 +132,8 @@ void CaseRunner<D>::write_summary(const std::string& status, const std::string& 
   summary["status"] = status;
   if (!message.empty()) summary["message"] = message;
   summary["dimension"] = D;
-  summary["points"] = sim_.points().size();
+  summary["points"] = sim_.real_points();
+  summary["mirror_points"] = sim_.points().size() - sim_.real_points();
   summary["bonds"] = sim_.bond_pairs();
   summary["steps"] = sim_.step_index();
   summary["dt"] = sim_.dt();
@@ -140,7 +143,7 @@ void CaseRunner<D>::write_summary(const std::string& status, const std::string& 
   summary["wall_seconds"] = wall;
   summary["threads"] = omp_get_max_threads();
   summary["point_steps_per_second"] =
-      wall > 0 ? static_cast<double>(sim_.points().size()) * static_cast<double>(sim_.step_index()) / wall
+      wall > 0 ? static_cast<double>(sim_.real_points()) * static_cast<double>(sim_.step_index()) / wall
                : 0.0;
   summary["memory_bytes"] = sim_.memory_bytes();
   summary["max_damage"] = sim_.max_damage();
@@ -170,7 +173,7 @@ int CaseRunner<D>::run(const RunOptions& options, std::string resolved_yaml) {
     fmt::print(stderr, "perifrac: warning: dt = {:.4g} s exceeds the estimated stable step {:.4g} s\n",
                sim_.dt(), sim_.stable_dt());
   fmt::print(stderr, "perifrac: {} points, {} bonds, dt = {:.4g} s, {} steps, {} threads -> {}\n",
-             sim_.points().size(), sim_.bond_pairs(), sim_.dt(), total, omp_get_max_threads(), out_);
+             sim_.real_points(), sim_.bond_pairs(), sim_.dt(), total, omp_get_max_threads(), out_);
   Progress progress(total, stderr);
   try {
     sim_.initialise();
@@ -221,7 +224,9 @@ int check_dimension(const CaseSpec& spec) {
              spec.horizon_factor);
   for (const auto& body : sim.body_summaries())
     fmt::print("body {:<16} {:>10} points {:>12} bonds\n", body.name, body.points, body.bonds);
-  fmt::print("total            {:>10} points {:>12} bonds\n", sim.points().size(), sim.bond_pairs());
+  fmt::print("total            {:>10} points {:>12} bonds\n", sim.real_points(), sim.bond_pairs());
+  if (sim.points().size() > sim.real_points())
+    fmt::print("mirror images    {:>10} points (symmetry planes)\n", sim.points().size() - sim.real_points());
   for (const auto& law : sim.laws())
     fmt::print("material {}: critical stretch {}\n", law.name,
                law.critical_stretch > 0 ? fmt::format("{:.6g}", law.critical_stretch) : "none (unbreakable)");

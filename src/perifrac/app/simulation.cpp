@@ -33,14 +33,21 @@ Simulation<D>::Simulation(const CaseSpec& spec) : spec_(spec), solid_(laws_, D) 
   }
   build_points();
   boundaries_.resolve(spec_, body_names_, points_);
+  real_count_ = points_.size();
+  const double reach =
+      spec_.horizon() + (spec_.partial_volumes ? 0.5 * spec_.spacing * std::sqrt(double(D)) : 0.0);
+  mirrors_.build(spec_, points_, reach);
   BondBuildOptions options;
   options.horizon = spec_.horizon();
   options.spacing = spec_.spacing;
   options.lattice_angle_rad = spec_.lattice_angle_deg * std::numbers::pi / 180.0;
   options.partial_volumes = spec_.partial_volumes;
   bonds_ = build_bonds<D>(points_, laws_, spec_.precracks, options);
+  solid_.set_mirrors(mirrors_.roots());
+  for (const auto& [image, root] : mirrors_.roots())
+    points_.weighted_volume[image] = points_.weighted_volume[root];
 
-  for (std::size_t i = 0; i < points_.size(); ++i) {
+  for (std::size_t i = 0; i < real_count_; ++i) {
     auto& summary = body_summaries_[points_.body[i]];
     summary.bonds += bonds_.offset[i + 1] - bonds_.offset[i];
   }
@@ -167,7 +174,7 @@ double Simulation<D>::external_power() const {
   // Power of everything but the bonds: loads on free components, support reactions
   // (minus the bond force) on held components.
   double power = 0;
-  const long n = static_cast<long>(points_.size());
+  const long n = static_cast<long>(real_count_);
   for (long i = 0; i < n; ++i) {
     if (points_.flags[i] & kRigid) continue;
     for (int d = 0; d < D; ++d) {
@@ -185,6 +192,7 @@ void Simulation<D>::initialise() {
   compute_forces(true);
   apply_loads();
   boundaries_.enforce_velocity(points_);
+  mirrors_.update_velocities(points_);
   last_power_ = external_power();
 }
 
@@ -198,11 +206,13 @@ void Simulation<D>::step() {
     points_.velocity[i] += (half / points_.density[i]) * points_.force[i];
   }
   boundaries_.enforce_velocity(points_);
+  mirrors_.update_velocities(points_);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
-    if (points_.flags[i] & kRigid) continue;
+    if (points_.flags[i] & (kRigid | kFictitious)) continue;
     points_.position[i] += dt_ * points_.velocity[i];
   }
+  mirrors_.update_positions(points_);
   ++step_;
   time_ += dt_;
   compute_forces(true);
@@ -213,6 +223,7 @@ void Simulation<D>::step() {
     points_.velocity[i] += (half / points_.density[i]) * points_.force[i];
   }
   boundaries_.enforce_velocity(points_);
+  mirrors_.update_velocities(points_);
   const double power = external_power();
   external_work_ += half * (last_power_ + power);
   last_power_ = power;
@@ -268,7 +279,7 @@ template <int D>
 EnergyReport Simulation<D>::energies() const {
   EnergyReport report;
   const std::vector<double> w = strain_energy_density();
-  for (std::size_t i = 0; i < points_.size(); ++i) {
+  for (std::size_t i = 0; i < real_count_; ++i) {
     const double mass = points_.density[i] * points_.volume[i];
     report.kinetic += 0.5 * mass * points_.velocity[i].squaredNorm();
     report.strain += w[i] * points_.volume[i];
@@ -280,7 +291,7 @@ EnergyReport Simulation<D>::energies() const {
 template <int D>
 double Simulation<D>::max_damage() const {
   double m = 0;
-  for (double d : points_.damage) m = std::max(m, d);
+  for (std::size_t i = 0; i < real_count_; ++i) m = std::max(m, points_.damage[i]);
   return m;
 }
 

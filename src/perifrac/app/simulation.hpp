@@ -7,6 +7,7 @@
 
 #include "perifrac/app/case_spec.hpp"
 #include "perifrac/bc/boundary_set.hpp"
+#include "perifrac/bc/mirror_layers.hpp"
 #include "perifrac/io/field_registry.hpp"
 #include "perifrac/model/point_store.hpp"
 #include "perifrac/neighbors/bond_family.hpp"
@@ -41,7 +42,9 @@ class Simulation {
   void compute_forces(bool allow_breaking = true);
 
   const CaseSpec& spec() const { return spec_; }
+  // All points; those from real_points() on are fictitious mirror images.
   PointStore<D>& points() { return points_; }
+  std::size_t real_points() const { return real_count_; }
   const PointStore<D>& points() const { return points_; }
   BondFamilies& bonds() { return bonds_; }
   const std::vector<MaterialLaw>& laws() const { return laws_; }
@@ -75,9 +78,11 @@ class Simulation {
   PointStore<D> points_;
   BondFamilies bonds_;
   BoundarySet<D> boundaries_;
+  MirrorLayers<D> mirrors_;
   SolidForces<D> solid_;
   std::vector<BodySummary> body_summaries_;
   std::vector<std::string> body_names_;
+  std::size_t real_count_ = 0;  // points [0, real_count_) are real; the rest are mirror images
   long step_ = 0;
   double time_ = 0;
   double dt_ = 0;

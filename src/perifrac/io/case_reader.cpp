@@ -94,6 +94,7 @@ class Reader {
     read_bodies(regions);
     read_precracks();
     read_boundaries(regions);
+    read_symmetry_planes(regions);
     if (auto e = root_.get("gravity")) spec_.gravity = get_vector(ctx_, *e, dim_);
     if (auto e = root_.get("damping")) spec_.damping = get_non_negative(ctx_, *e);
     read_probes();
@@ -429,6 +430,23 @@ class Reader {
       if (auto e = m.get("no_fail")) bc.no_fail = get_bool(ctx_, *e);
       bc.source = ctx_.ref(items[i].key, items[i].path);
       spec_.boundaries.push_back(std::move(bc));
+    }
+  }
+
+  void read_symmetry_planes(RegionReader& regions) {
+    const auto all = root_.get("symmetry_planes");
+    if (!all) return;
+    const std::vector<Entry> items = list_items(ctx_, *all);
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const MapView m(ctx_, items[i]);
+      SymmetryPlaneSpec plane;
+      static const std::vector<std::string> axes3 = {"x", "y", "z"};
+      static const std::vector<std::string> axes2 = {"x", "y"};
+      plane.axis = static_cast<int>(get_choice(ctx_, m.require("axis"), dim_ == 3 ? axes3 : axes2, "axis"));
+      plane.position = get_number(ctx_, m.require("position"));
+      if (auto e = m.get("region")) plane.region = regions.read(*e);
+      plane.source = ctx_.ref(items[i].key, items[i].path);
+      spec_.symmetry_planes.push_back(std::move(plane));
     }
   }
 

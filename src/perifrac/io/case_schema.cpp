@@ -39,6 +39,7 @@ struct SchemaStore {
   SchemaNode rectangle, precrack, precracks;
   SchemaNode components, boundary, boundaries;
   SchemaNode probe, probes;
+  SchemaNode symmetry_plane, symmetry_planes;
   SchemaNode time, output;
   SchemaNode root;
 
@@ -86,6 +87,9 @@ struct SchemaStore {
                        {"no_fail", v}});
     boundaries = collection(SchemaNode::Kind::list, &boundary, "a list of boundary conditions");
 
+    symmetry_plane = map_of({{"axis", v}, {"position", v}, {"region", &region}});
+    symmetry_planes = collection(SchemaNode::Kind::list, &symmetry_plane, "a list of symmetry planes");
+
     probe = map_of({{"name", v}, {"point", v}, {"field", v}});
     probes = collection(SchemaNode::Kind::list, &probe, "a list of probes");
 
@@ -95,6 +99,7 @@ struct SchemaStore {
     root = map_of({{"dimension", v}, {"thickness", v}, {"discretization", &discretization},
                    {"materials", &materials}, {"regions", &regions}, {"bodies", &bodies},
                    {"precracks", &precracks}, {"boundary_conditions", &boundaries},
+                   {"symmetry_planes", &symmetry_planes},
                    {"gravity", v}, {"damping", v}, {"probes", &probes}, {"time", &time},
                    {"output", &output}});
     root.expected = "a map of top-level keys (dimension, discretization, materials, ...)";

@@ -139,6 +139,13 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
     put(out, "    no_fail: {}", bc.no_fail);
   }
 
+  put(out, "{}", spec.symmetry_planes.empty() ? "symmetry_planes: []" : "symmetry_planes:");
+  for (const SymmetryPlaneSpec& plane : spec.symmetry_planes) {
+    put(out, "  - axis: {}", std::string(1, "xyz"[plane.axis]));
+    put(out, "    position: {}", num(plane.position));
+    if (plane.region) put(out, "    region: {}", region_text(plane.region, dim, "symmetry plane"));
+  }
+
   put(out, "gravity: {}", vec(spec.gravity));
   put(out, "damping: {}", num(spec.damping));
 

@@ -15,6 +15,7 @@ enum PointFlag : std::uint8_t {
   kFixedX = 1u << 2,  // component held (fixed or prescribed velocity)
   kFixedY = 1u << 3,
   kFixedZ = 1u << 4,
+  kFictitious = 1u << 5,  // mirror image across a symmetry plane: no bonds of its own, slaved motion
 };
 inline std::uint8_t fixed_flag(int component) {
   return static_cast<std::uint8_t>(kFixedX << component);

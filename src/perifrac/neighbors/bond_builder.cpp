@@ -133,7 +133,7 @@ BondFamilies build_bonds(PointStore<D>& points, const std::vector<MaterialLaw>& 
   std::vector<std::vector<float>> weights(n);
 #pragma omp parallel for schedule(dynamic, 256)
   for (long i = 0; i < n; ++i) {
-    if (points.flags[i] & kRigid) continue;
+    if (points.flags[i] & (kRigid | kFictitious)) continue;
     const Vec<D>& xi_pos = points.reference[i];
     const MaterialLaw& law = laws[points.material[i]];
     grid.for_each_within(xi_pos, search, [&](Index j) {

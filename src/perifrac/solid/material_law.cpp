@@ -1,7 +1,9 @@
 #include "perifrac/solid/material_law.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace perifrac {
 
@@ -71,11 +73,76 @@ MaterialLaw make_material_law(const MaterialSpec& spec, int dimension, double ho
   return law;
 }
 
+namespace {
+// LPS only: ratio of the dilatation part to the pair part of the separation work.
+//
+// The LPS energy density can be written exactly as a pair part plus a point part,
+//   W_i = (B / 2m) sum_j omega e^2 V_j + C theta_i^2,   C = A / (2 d)
+// (3D: C = (K - 5 mu/3) / 2, 2D plane strain: C = kappa2 / 2 - mu; d = 3 or 2),
+// using sum_j omega |xi| e V_j = m theta / d. The pair part is what the energy
+// argument in critical_stretch_from_energy sums; C vanishes at nu = 1/4 (where LPS
+// is pairwise) but not otherwise: separating at nu = 0.33 needs about 10 % more
+// work than the pair part, at nu = 0.4 a third more.
+//
+// The point part depends on the order in which bonds break, so it is worked out
+// for the separation of two rigid halves by an opening Delta across the plane:
+// a crossing bond xi (normal component x > 0) has stretch Delta x / r^2 and breaks
+// at Delta = s_c k, k = r^2 / x; a point at distance a from the plane has
+//   theta(Delta) = (d/m) Delta S_a(Delta),  S_a = sum over its intact crossing bonds of omega x V.
+// Its energy C theta^2 is released in steps as bonds break; the total is
+//   C (d/m)^2 s_c^2 int_0^inf 2 lambda S_a(lambda)^2 dlambda
+//   = C (d/m)^2 s_c^2 sum_{xi, xi'} omega x omega' x' min(k, k')^2   (bonds with x, x' > a),
+// and integrating over a (both sides of the plane) gives, per unit area,
+//   2 C (d/m)^2 s_c^2 J4,  J4 = int int omega x omega' x' min(x, x') min(k, k')^2 dV dV'.
+// The pair part is (B/m) s_c^2 J2 with J2 = int omega x r^2 dV (x > 0), so the
+// ratio is 2 C d^2 J4 / (m B J2) with continuum m, independent of the horizon and,
+// in 2D, of the thickness. (Measured with rigidly driven halves on the lattice the
+// ratio agrees with this integral to about 1 %; tests/verification/test_fracture_energy.cpp.)
+double lps_dilatation_ratio(const MaterialLaw& law, int dimension) {
+  const double c_theta = law.lps_a / (2.0 * law.dilatation_factor);
+  if (c_theta == 0) return 0.0;
+  // Midpoint grid over the half family (horizon 1): r, and the angle (2D) or the
+  // direction cosine (3D) to the normal. 40 x 40 is converged to 1e-4.
+  constexpr int n = 40;
+  const double horizon = 1.0;
+  const Influence omega{law.influence.kind, law.influence.alpha, horizon};
+  std::vector<double> x, k, w;
+  double m = 0, j2 = 0;
+  for (int a = 0; a < n; ++a) {
+    const double r = (a + 0.5) / n;
+    for (int b = 0; b < n; ++b) {
+      double cosine = 0, measure = 0;
+      if (dimension == 3) {
+        cosine = (b + 0.5) / n;
+        measure = 2.0 * kPi * r * r / (n * n);  // dV = 2 pi r^2 dr dcos
+      } else {
+        cosine = std::cos(-0.5 * kPi + (b + 0.5) * kPi / n);
+        measure = r * kPi / (n * n);  // dA = r dr dphi
+      }
+      const double xn = r * cosine;
+      x.push_back(xn);
+      k.push_back(r * r / xn);
+      w.push_back(omega(r) * xn * measure);
+      j2 += omega(r) * xn * r * r * measure;
+      m += 2.0 * omega(r) * r * r * measure;  // both halves of the family
+    }
+  }
+  double j4 = 0;
+  for (std::size_t p = 0; p < w.size(); ++p)
+    for (std::size_t q = 0; q < w.size(); ++q) {
+      const double kk = std::min(k[p], k[q]);
+      j4 += w[p] * w[q] * std::min(x[p], x[q]) * kk * kk;
+    }
+  const double d = law.dilatation_factor;
+  return 2.0 * c_theta * d * d * j4 / (m * law.lps_b * j2);
+}
+}  // namespace
+
 double critical_stretch_from_energy(const MaterialLaw& law, int dimension, double horizon,
                                     double fracture_energy) {
   // Energy of one bond pair (per V_i V_j) at unit stretch:
-  //   PMB: c omega r / 2;  LPS: alpha omega r^2 with alpha = B / m the deviatoric
-  //   coefficient (the dilatation term is a point quantity, not a bond's).
+  //   PMB: c omega r / 2;  LPS: (B / m) omega r^2, the pair part of the exact split
+  //   W_i = (B / 2m) sum omega e^2 V + C theta_i^2 (the point part is added below).
   // Pairs crossing a unit area at separation r, integrated over the offset z:
   //   3D: int_0^r 2 pi r^2 (1 - z/r) dz = pi r^3;   2D: int_0^r 2 r acos(z/r) dz = 2 r^2.
   // Thickness cancels in 2D (c and 1/m carry 1/thickness, the pair count thickness).
@@ -95,6 +162,8 @@ double critical_stretch_from_energy(const MaterialLaw& law, int dimension, doubl
     per_area = thickness_factor *
                integrate_radial([&](double r) { return 2.0 * r * r * pair_energy(r); }, horizon);
   }
+  // LPS away from nu = 1/4: add the dilatation part of the work (see lps_dilatation_ratio).
+  if (law.model == SolidModel::lps) per_area *= 1.0 + lps_dilatation_ratio(law, dimension);
   return std::sqrt(fracture_energy / per_area);
 }
 

@@ -58,6 +58,12 @@ long SolidForces<D>::compute(PointStore<D>& points, BondFamilies& bonds, bool al
     }
   }
 
+  for (const auto& [fictitious, source] : mirrors_) {
+    coeff_a_[fictitious] = coeff_a_[source];
+    coeff_b_[fictitious] = coeff_b_[source];
+    points.dilatation[fictitious] = points.dilatation[source];
+  }
+
   // Pass 2: force density  f_i = sum_j (t_ij + t_ji) n V_j  over intact bonds.
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {

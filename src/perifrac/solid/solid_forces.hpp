@@ -20,6 +20,11 @@ class SolidForces {
   // writes points.internal_force. Returns the number of bond halves broken.
   long compute(PointStore<D>& points, BondFamilies& bonds, bool allow_breaking);
 
+  // Fictitious mirror points have no bonds; their per-point state (dilatation and
+  // the force-state coefficients, invariant under reflection) is that of their
+  // real source. Pairs (fictitious, real source).
+  void set_mirrors(std::vector<std::pair<Index, Index>> mirrors) { mirrors_ = std::move(mirrors); }
+
   // Strain energy density of each point [J/m^3] at the current configuration
   // (uses the dilatation of the last compute()).
   void energy_density(const PointStore<D>& points, const BondFamilies& bonds,
@@ -35,6 +40,7 @@ class SolidForces {
   std::vector<double> coeff_a_;  // LPS: A theta / m
   std::vector<double> coeff_b_;  // LPS: B / m;  PMB: c
   std::vector<std::uint8_t> damage_dirty_;
+  std::vector<std::pair<Index, Index>> mirrors_;
 };
 
 }  // namespace perifrac

@@ -1,0 +1,127 @@
+#include "perifrac/neighbors/fluid_neighbors.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "perifrac/neighbors/cell_grid.hpp"
+
+namespace perifrac {
+
+template <int D>
+FluidVerletList<D>::FluidVerletList(double horizon, double skin) : horizon_(horizon), skin_(skin) {
+  if (!(horizon > 0) || !(skin > 0))
+    throw std::invalid_argument("FluidVerletList: horizon and skin must be positive");
+}
+
+template <int D>
+bool FluidVerletList<D>::needs_rebuild(const std::vector<Vec<D>>& positions) const {
+  if (!valid_ || positions.size() != built_at_.size()) return true;
+  const long n = static_cast<long>(positions.size());
+  const double limit2 = 0.25 * skin_ * skin_;
+  const Vec<D>* y = positions.data();
+  const Vec<D>* y0 = built_at_.data();
+  int moved = 0;
+#pragma omp parallel for schedule(static) reduction(| : moved)
+  for (long i = 0; i < n; ++i)
+    if ((y[i] - y0[i]).squaredNorm() > limit2) moved = 1;
+  return moved != 0;
+}
+
+template <int D>
+void FluidVerletList<D>::rebuild(const std::vector<Vec<D>>& positions) {
+  const long n = static_cast<long>(positions.size());
+  const double radius = horizon_ + skin_;
+  candidates_.offset.assign(static_cast<std::size_t>(n) + 1, 0);
+  if (n > 0) {
+    const CellGrid<D> grid(positions, radius);
+    std::int64_t* offset = candidates_.offset.data();
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) {
+      std::int64_t c = 0;
+      grid.for_each_within(positions[i], radius, [&](Index j) { c += (j != i); });
+      offset[i + 1] = c;
+    }
+    for (long i = 0; i < n; ++i) offset[i + 1] += offset[i];
+    candidates_.partner.resize(static_cast<std::size_t>(offset[n]));
+    Index* partner = candidates_.partner.data();
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) {
+      std::int64_t k = offset[i];
+      grid.for_each_within(positions[i], radius, [&](Index j) {
+        if (j != i) partner[k++] = j;
+      });
+    }
+  } else {
+    candidates_.partner.clear();
+  }
+  built_at_ = positions;
+  valid_ = true;
+  ++builds_;
+}
+
+template <int D>
+void FluidVerletList<D>::filter(const std::vector<Vec<D>>& positions) {
+  const long n = static_cast<long>(positions.size());
+  const double h2 = horizon_ * horizon_;
+  scratch_.resize(candidates_.partner.size());
+  count_.assign(static_cast<std::size_t>(n) + 1, 0);
+  const Vec<D>* y = positions.data();
+  const std::int64_t* coff = candidates_.offset.data();
+  const Index* cpart = candidates_.partner.data();
+  Index* out = scratch_.data();
+  std::int64_t* count = count_.data();
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    std::int64_t k = coff[i];
+    const Vec<D> yi = y[i];
+    for (std::int64_t c = coff[i]; c < coff[i + 1]; ++c) {
+      const Index j = cpart[c];
+      if ((y[j] - yi).squaredNorm() <= h2) out[k++] = j;
+    }
+    count[i + 1] = k - coff[i];
+  }
+  family_.offset.resize(static_cast<std::size_t>(n) + 1);
+  std::int64_t* offset = family_.offset.data();
+  offset[0] = 0;
+  for (long i = 0; i < n; ++i) offset[i + 1] = offset[i] + count[i + 1];
+  family_.partner.resize(static_cast<std::size_t>(offset[n]));
+  Index* partner = family_.partner.data();
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i)
+    std::copy(out + coff[i], out + coff[i] + count[i + 1], partner + offset[i]);
+}
+
+template <int D>
+const FluidFamily& FluidVerletList<D>::update(const std::vector<Vec<D>>& positions) {
+  if (needs_rebuild(positions)) rebuild(positions);
+  filter(positions);
+  return family_;
+}
+
+template <int D>
+std::size_t FluidVerletList<D>::bytes() const {
+  return candidates_.bytes() + family_.bytes() + built_at_.capacity() * sizeof(Vec<D>) +
+         scratch_.capacity() * sizeof(Index) + count_.capacity() * sizeof(std::int64_t);
+}
+
+template <int D>
+FluidFamily brute_force_family(const std::vector<Vec<D>>& positions, double radius) {
+  FluidFamily f;
+  const std::size_t n = positions.size();
+  f.offset.assign(n + 1, 0);
+  const double r2 = radius * radius;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i && (positions[j] - positions[i]).squaredNorm() <= r2)
+        f.partner.push_back(static_cast<Index>(j));
+    f.offset[i + 1] = static_cast<std::int64_t>(f.partner.size());
+  }
+  return f;
+}
+
+template class FluidVerletList<2>;
+template class FluidVerletList<3>;
+template FluidFamily brute_force_family<2>(const std::vector<Vec<2>>&, double);
+template FluidFamily brute_force_family<3>(const std::vector<Vec<3>>&, double);
+
+}  // namespace perifrac

@@ -1,0 +1,72 @@
+#pragma once
+// Families of the semi-Lagrangian fluid in the current configuration.
+//
+// A Verlet list: candidates within delta + skin are found with CellGrid and kept
+// until some point has moved more than skin/2 since that build (then rebuilt).
+// Every update() filters the candidates to exactly the points within delta of the
+// current positions, so the family is always B_x = {x' : |y' - y| <= delta}, the
+// point itself excluded. Both lists are CSR. The filter compares |Y|^2 <= delta^2,
+// which is symmetric in i and j bit for bit, so j is in i's family iff i is in j's.
+#include <cstdint>
+#include <vector>
+
+#include "perifrac/core/types.hpp"
+
+namespace perifrac {
+
+struct FluidFamily {
+  std::vector<std::int64_t> offset;  // size points + 1
+  std::vector<Index> partner;
+
+  std::size_t points() const { return offset.empty() ? 0 : offset.size() - 1; }
+  std::size_t bonds() const { return partner.size(); }
+  std::size_t bytes() const {
+    return offset.capacity() * sizeof(std::int64_t) + partner.capacity() * sizeof(Index);
+  }
+};
+
+template <int D>
+class FluidVerletList {
+ public:
+  // horizon: the family radius delta; skin > 0: the extra search distance.
+  FluidVerletList(double horizon, double skin);
+
+  // Brings the family up to date with `positions`: rebuilds the candidates when
+  // needs_rebuild(), then filters them. Returns the family (valid until the next call).
+  const FluidFamily& update(const std::vector<Vec<D>>& positions);
+
+  // True if never built, invalidated, the point count changed, or a point moved
+  // more than skin/2 since the last build.
+  bool needs_rebuild(const std::vector<Vec<D>>& positions) const;
+  // Finds the candidates within horizon + skin with a CellGrid (no filtering).
+  void rebuild(const std::vector<Vec<D>>& positions);
+  // Forces a rebuild at the next update() (after points were reordered, added or removed).
+  void invalidate() { valid_ = false; }
+
+  const FluidFamily& family() const { return family_; }
+  const FluidFamily& candidates() const { return candidates_; }
+  double horizon() const { return horizon_; }
+  double skin() const { return skin_; }
+  long builds() const { return builds_; }  // number of rebuilds so far
+  std::size_t bytes() const;
+
+ private:
+  void filter(const std::vector<Vec<D>>& positions);
+
+  double horizon_;
+  double skin_;
+  bool valid_ = false;
+  long builds_ = 0;
+  std::vector<Vec<D>> built_at_;  // positions at the last rebuild
+  FluidFamily candidates_;
+  FluidFamily family_;
+  std::vector<Index> scratch_;  // filtered partners at candidate offsets
+  std::vector<std::int64_t> count_;
+};
+
+// Families by brute force (O(n^2)), for tests: all j != i with |y_j - y_i|^2 <= radius^2,
+// partners in ascending order.
+template <int D>
+FluidFamily brute_force_family(const std::vector<Vec<D>>& positions, double radius);
+
+}  // namespace perifrac
