@@ -42,6 +42,7 @@ class CaseRunner {
   std::vector<std::string> series_columns();
   void add_series_row();
   void write_frame();
+  FieldRegistry selected_fields() const;
   void write_summary(const std::string& status, const std::string& message, double wall);
 
   Simulation<D>& sim_;
@@ -112,6 +113,29 @@ void CaseRunner<D>::add_series_row() {
 }
 
 template <int D>
+FieldRegistry CaseRunner<D>::selected_fields() const {
+  FieldRegistry all = sim_.output_fields();
+  const std::vector<std::string>& wanted = sim_.spec().output.fields;
+  if (wanted.empty()) return all;
+  FieldRegistry chosen;
+  for (const std::string& name : wanted) {
+    bool found = false;
+    for (const OutputField& field : all.fields)
+      if (field.name == name) {
+        chosen.add(field);
+        found = true;
+      }
+    if (!found) {
+      std::string known;
+      for (const OutputField& field : all.fields) known += (known.empty() ? "" : ", ") + field.name;
+      throw InputError(sim_.spec().file, 0, 0, "output.fields",
+                       "unknown output field '" + name + "' (fields: " + known + ")");
+    }
+  }
+  return chosen;
+}
+
+template <int D>
 void CaseRunner<D>::write_frame() {
   const auto& points = sim_.points();
   // Mirror images are not written: the frame shows the real body.
@@ -121,7 +145,7 @@ void CaseRunner<D>::write_frame() {
     for (int d = 0; d < D; ++d) xyz[3 * i + d] = points.position[i][d];
   const std::string name = fmt::format("frames/{}_{:06d}.vtu", stem_, frames_++);
   write_vtu((fs::path(out_) / name).string(), static_cast<long>(count), xyz,
-            sim_.output_fields());
+            selected_fields());
   pvd_.add(sim_.time(), name);
 }
 
@@ -159,6 +183,7 @@ void CaseRunner<D>::write_summary(const std::string& status, const std::string& 
 template <int D>
 int CaseRunner<D>::run(const RunOptions& options, std::string resolved_yaml) {
   (void)options;
+  (void)selected_fields();  // an unknown field name is bad input: fail before writing anything
   fs::create_directories(fs::path(out_) / "frames");
   write_file_atomically((fs::path(out_) / "case.resolved.yaml").string(), resolved_yaml);
   const OutputSpec& output = sim_.spec().output;
