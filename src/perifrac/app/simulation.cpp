@@ -15,15 +15,6 @@
 
 namespace perifrac {
 
-namespace {
-template <int D>
-Vec<D> from3(const Vec3& v) {
-  Vec<D> out;
-  for (int d = 0; d < D; ++d) out[d] = v[d];
-  return out;
-}
-}  // namespace
-
 template <int D>
 Simulation<D>::Simulation(const CaseSpec& spec) : spec_(spec), solid_(laws_, D) {
   std::map<std::string, int> material_index;

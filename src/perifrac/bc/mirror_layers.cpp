@@ -4,15 +4,6 @@
 
 namespace perifrac {
 
-namespace {
-template <int D>
-Vec3 to3(const Vec<D>& v) {
-  Vec3 out = Vec3::Zero();
-  for (int d = 0; d < D; ++d) out[d] = v[d];
-  return out;
-}
-}  // namespace
-
 template <int D>
 long MirrorLayers<D>::build(const CaseSpec& spec, PointStore<D>& points, double reach) {
   const double tolerance = 1e-9 * spec.spacing;

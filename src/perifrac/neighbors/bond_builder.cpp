@@ -21,9 +21,6 @@ double clipped_chord(double rho2, double radius, double lo, double hi) {
   return std::max(0.0, std::min(hi, h) - std::max(lo, -h));
 }
 
-Vec3 to3(const Vec<2>& v) { return Vec3(v[0], v[1], 0); }
-Vec3 to3(const Vec<3>& v) { return v; }
-
 double orient(const Vec3& a, const Vec3& b, const Vec3& c) {
   return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
 }
