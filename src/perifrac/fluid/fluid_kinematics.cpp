@@ -26,7 +26,8 @@ void symmetric_eigen(const Mat<D>& M, Mat<D>& Q, Vec<D>& lambda) {
       for (int q = p + 1; q < D; ++q) {
         if (A(p, q) == 0) continue;
         const double theta = (A(q, q) - A(p, p)) / (2.0 * A(p, q));
-        const double t = (theta >= 0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1));
+        const double t =
+            (theta >= 0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1));
         const double c = 1.0 / std::sqrt(t * t + 1), s = t * c;
         for (int k = 0; k < D; ++k) {  // A <- A J (columns p, q)
           const double akp = A(k, p), akq = A(k, q);
