@@ -149,8 +149,8 @@ INSTANTIATE_TEST_SUITE_P(All, WaveSpeed,
 // 10,000 velocity-Verlet steps: no secular drift at the default time step (the
 // means over the first and last tenth agree to a tenth of the oscillation), and a
 // bounded oscillation (the integrator's O((omega dt)^2) shadow-energy error) that
-// shrinks as dt^2 and is below 0.1 % at a smaller step (half the default in 2D;
-// a quarter in 3D, whose 9-cell block has stiffer lowest modes).
+// shrinks as dt^2 and stays below 0.1 %: at the default step in 2D, at a quarter
+// of it for the small 3D block.
 struct EnergyHistory {
   double max_deviation = 0;  // max |E(t) - E0| / E0
   double secular_drift = 0;  // |mean over the last tenth - mean over the first tenth| / E0
@@ -159,7 +159,10 @@ struct EnergyHistory {
 template <int D>
 EnergyHistory energy_history(SolidModel model, long steps, double safety_factor) {
   const double dx = 1e-3;
-  const int cells = D == 2 ? 20 : 9;
+  // The oscillation of the lowest modes scales as (omega dt)^2 ~ (dx / L)^2: the 2D
+  // block is large enough (60 cells) for 0.1 % at the default step; the 3D block
+  // (9 cells, for run time) needs a quarter of it.
+  const int cells = D == 2 ? 60 : 9;
   CaseSpec spec = block_case(D, Eigen::Vector3i(cells, cells, cells), dx, model,
                              InfluenceKind::gaussian, 0.25);
   spec.time.safety_factor = safety_factor;
@@ -205,7 +208,7 @@ void check_energy(SolidModel model, const char* label, double small_safety) {
               label, standard.max_deviation, standard.secular_drift, small_safety, small.max_deviation,
               small.secular_drift);
   EXPECT_LT(standard.secular_drift, 0.1 * standard.max_deviation);
-  EXPECT_LT(small.max_deviation, 1e-3);
+  EXPECT_LT((D == 2 ? standard : small).max_deviation, 1e-3);
   // The oscillation is the integrator's: it shrinks as dt^2.
   const double expected = std::pow(small_safety / 0.8, 2);
   EXPECT_LT(small.max_deviation, 1.5 * expected * standard.max_deviation);
