@@ -105,6 +105,33 @@ struct ProbeSpec {
   SourceRef source;
 };
 
+// A fluid body (semi-Lagrangian peridynamics, paper §2.3; docs/fluid.md). Its points
+// sit on the solids' lattice (same spacing). Names share one namespace with bodies.
+struct FluidSpec {
+  std::string name;
+  RegionPtr region;
+  double rho0 = 0;                  // reference density [kg/m^3]
+  double sound_speed = 0;           // numerical sound speed c0 [m/s]
+  double tait_exponent = 7;         // n of the Tait EoS (Eq. 35)
+  double background_pressure = 0;   // p_b [Pa]
+  double viscosity = 0;             // dynamic viscosity mu [Pa s]
+  bool hydrostatic_initial = false; // p = rho0 |g| (H - height) at t = 0, H the region's top
+  double shifting = 0;              // C_PST (Eq. 29); 0 = off
+  double v_max = 0;                 // velocity scale of the shifting [m/s]
+  double linear_viscosity = 0;      // C_l (Eqs. 25-28)
+  double quadratic_viscosity = 0;   // C_q
+  double repulsion = 0.01;          // C_RF (Eq. 33)
+  long density_reinit_every = 0;    // Shepard filter (Eq. 24) every N steps; 0 = off
+  SourceRef source;
+};
+
+// Fluid-solid coupling (paper §3, NOTES §3).
+struct CouplingSpec {
+  enum class WallModel { adami, paper };
+  WallModel wall_model = WallModel::adami;
+  bool free_slip = false;  // false: no slip
+};
+
 struct TimeSpec {
   std::optional<double> dt;  // if absent, safety_factor * stable dt
   double safety_factor = 0.8;
@@ -134,6 +161,8 @@ struct CaseSpec {
   std::vector<BoundarySpec> boundaries;
   std::vector<SymmetryPlaneSpec> symmetry_planes;
   std::vector<ProbeSpec> probes;
+  std::vector<FluidSpec> fluids;
+  CouplingSpec coupling;
   Vec3 gravity = Vec3::Zero();
   double damping = 0;  // velocity-proportional damping coefficient [1/s]
   TimeSpec time;

@@ -62,6 +62,9 @@ std::vector<std::string> CaseRunner<D>::series_columns() {
   for (const auto& bc : sim_.boundaries().boundaries())
     if (bc.has_constraint())
       for (int d = 0; d < D; ++d) columns.push_back(fmt::format("reaction_{}_{}", bc.name, kAxes[d]));
+  if (sim_.fluid())
+    for (const char* c : {"fluid_mass", "fluid_kinetic_energy", "fluid_potential_energy", "penetrations"})
+      columns.push_back(c);
   const auto& points = sim_.points();
   for (const ProbeSpec& probe : sim_.spec().probes) {
     ProbeColumns<D> columns_of_probe;
@@ -98,6 +101,10 @@ void CaseRunner<D>::add_series_row() {
       const Vec<D> reaction = sim_.boundaries().reaction(bc, sim_.points());
       for (int d = 0; d < D; ++d) row.push_back(reaction[d]);
     }
+  if (const auto* fluid = sim_.fluid()) {
+    const FluidReport r = fluid->report(sim_.points());
+    row.insert(row.end(), {r.mass, r.kinetic, r.potential, static_cast<double>(r.penetrations)});
+  }
   const auto& points = sim_.points();
   for (const auto& probe : probes_) {
     if (probe.field == "damage") {
@@ -146,7 +153,17 @@ void CaseRunner<D>::write_frame() {
   const std::string name = fmt::format("frames/{}_{:06d}.vtu", stem_, frames_++);
   write_vtu((fs::path(out_) / name).string(), static_cast<long>(count), xyz,
             selected_fields());
-  pvd_.add(sim_.time(), name);
+  pvd_.add(sim_.time(), name, 0);
+  if (const auto* fluid = sim_.fluid()) {  // fluid points: a second file, part 1 of the timestep
+    const auto& fp = fluid->points();
+    std::vector<double> fxyz(fp.size() * 3, 0.0);
+    for (std::size_t i = 0; i < fp.size(); ++i)
+      for (int d = 0; d < D; ++d) fxyz[3 * i + d] = fp.position[i][d];
+    const std::string fname = fmt::format("frames/{}_fluid_{:06d}.vtu", stem_, frames_ - 1);
+    write_vtu((fs::path(out_) / fname).string(), static_cast<long>(fp.size()), fxyz,
+              fluid->output_fields());
+    pvd_.add(sim_.time(), fname, 1);
+  }
 }
 
 template <int D>
@@ -170,6 +187,10 @@ void CaseRunner<D>::write_summary(const std::string& status, const std::string& 
       wall > 0 ? static_cast<double>(sim_.real_points()) * static_cast<double>(sim_.step_index()) / wall
                : 0.0;
   summary["memory_bytes"] = sim_.memory_bytes();
+  if (const auto* fluid = sim_.fluid()) {
+    summary["fluid_points"] = fluid->points().size();
+    summary["fluid_dt"] = fluid->time_step();
+  }
   summary["max_damage"] = sim_.max_damage();
   summary["broken_bonds"] = sim_.broken_bond_halves() / 2;
   summary["frames"] = frames_;
@@ -199,6 +220,9 @@ int CaseRunner<D>::run(const RunOptions& options, std::string resolved_yaml) {
                sim_.dt(), sim_.stable_dt());
   fmt::print(stderr, "perifrac: {} points, {} bonds, dt = {:.4g} s, {} steps, {} threads -> {}\n",
              sim_.real_points(), sim_.bond_pairs(), sim_.dt(), total, omp_get_max_threads(), out_);
+  if (const auto* fluid = sim_.fluid())
+    fmt::print(stderr, "perifrac: {} fluid points, fluid dt {:.4g} s\n", fluid->points().size(),
+               fluid->time_step());
   Progress progress(total, stderr);
   try {
     sim_.initialise();
@@ -250,6 +274,11 @@ int check_dimension(const CaseSpec& spec) {
   for (const auto& body : sim.body_summaries())
     fmt::print("body {:<16} {:>10} points {:>12} bonds\n", body.name, body.points, body.bonds);
   fmt::print("total            {:>10} points {:>12} bonds\n", sim.real_points(), sim.bond_pairs());
+  if (const auto* fluid = sim.fluid())
+    fmt::print("fluid points     {:>10} ({} fluids, wall model {}), fluid dt {:.6g} s\n",
+               fluid->points().size(), spec.fluids.size(),
+               spec.coupling.wall_model == CouplingSpec::WallModel::adami ? "adami" : "paper",
+               fluid->time_step());
   if (sim.points().size() > sim.real_points())
     fmt::print("mirror images    {:>10} points (symmetry planes)\n", sim.points().size() - sim.real_points());
   for (const auto& law : sim.laws())

@@ -45,7 +45,14 @@ Simulation<D>::Simulation(const CaseSpec& spec) : spec_(spec), solid_(laws_, D) 
   for (auto& summary : body_summaries_) summary.bonds /= 2;
 
   stable_dt_ = estimate_stable_dt();
-  dt_ = spec_.time.dt ? *spec_.time.dt : spec_.time.safety_factor * stable_dt_;
+  double auto_dt = spec_.time.safety_factor * stable_dt_;
+  if (!spec_.fluids.empty()) {  // fluid ids follow the solid ids
+    fluid_ = std::make_unique<FluidSolidStep<D>>(spec_, static_cast<std::int64_t>(real_count_));
+    const double fluid_dt = fluid_->time_step();  // has its own CFL factor
+    stable_dt_ = std::min(stable_dt_, fluid_dt);
+    auto_dt = std::min(auto_dt, fluid_dt);
+  }
+  dt_ = spec_.time.dt ? *spec_.time.dt : auto_dt;
   if (spec_.time.steps)
     total_steps_ = *spec_.time.steps;
   else
@@ -145,6 +152,7 @@ template <int D>
 void Simulation<D>::compute_forces(bool allow_breaking) {
   broken_halves_ += solid_.compute(points_, bonds_, allow_breaking);
   solid_.update_damage(points_, bonds_);
+  if (fluid_) fluid_->compute(points_, real_count_, step_);
 }
 
 template <int D>
@@ -158,6 +166,7 @@ void Simulation<D>::apply_loads() {
     points_.force[i] = points_.internal_force[i] + rho * g - (c * rho) * points_.velocity[i];
   }
   boundaries_.add_body_forces(points_, step_);
+  if (fluid_) fluid_->add_reaction(points_);
 }
 
 template <int D>
@@ -198,6 +207,7 @@ void Simulation<D>::step() {
   }
   boundaries_.enforce_velocity(points_);
   mirrors_.update_velocities(points_);
+  if (fluid_) fluid_->advance(points_, dt_);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     if (points_.flags[i] & (kRigid | kFictitious)) continue;
@@ -219,6 +229,7 @@ void Simulation<D>::step() {
   external_work_ += half * (last_power_ + power);
   last_power_ = power;
   check_state();
+  if (fluid_) fluid_->check(step_, time_, dt_);
 }
 
 template <int D>

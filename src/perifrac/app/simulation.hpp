@@ -2,12 +2,14 @@
 // Simulation owns all state of one case: points, bonds, materials, boundary
 // conditions and the clock. It knows nothing of files; app/run_case drives it
 // and writes the output.
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "perifrac/app/case_spec.hpp"
 #include "perifrac/bc/boundary_set.hpp"
 #include "perifrac/bc/mirror_layers.hpp"
+#include "perifrac/coupling/fluid_solid_step.hpp"
 #include "perifrac/io/field_registry.hpp"
 #include "perifrac/model/point_store.hpp"
 #include "perifrac/neighbors/bond_family.hpp"
@@ -58,7 +60,11 @@ class Simulation {
   long total_steps() const { return total_steps_; }
   long broken_bond_halves() const { return broken_halves_; }
   long bond_pairs() const { return static_cast<long>(bonds_.bonds() / 2); }
-  std::size_t memory_bytes() const { return points_.bytes() + bonds_.bytes(); }
+  std::size_t memory_bytes() const {
+    return points_.bytes() + bonds_.bytes() + (fluid_ ? fluid_->bytes() : 0);
+  }
+  // The coupled fluid (null when the case has no fluids).
+  const FluidSolidStep<D>* fluid() const { return fluid_.get(); }
 
   EnergyReport energies() const;
   std::vector<double> strain_energy_density() const;
@@ -80,6 +86,7 @@ class Simulation {
   BoundarySet<D> boundaries_;
   MirrorLayers<D> mirrors_;
   SolidForces<D> solid_;
+  std::unique_ptr<FluidSolidStep<D>> fluid_;
   std::vector<BodySummary> body_summaries_;
   std::vector<std::string> body_names_;
   std::size_t real_count_ = 0;  // points [0, real_count_) are real; the rest are mirror images

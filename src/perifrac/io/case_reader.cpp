@@ -12,6 +12,7 @@
 
 #include "perifrac/core/error.hpp"
 #include "perifrac/io/case_elastic.hpp"
+#include "perifrac/io/case_reader_fluid.hpp"
 #include "perifrac/io/case_regions.hpp"
 #include "perifrac/io/case_schema.hpp"
 #include "perifrac/io/case_yaml_util.hpp"
@@ -97,6 +98,7 @@ class Reader {
     read_symmetry_planes(regions);
     if (auto e = root_.get("gravity")) spec_.gravity = get_vector(ctx_, *e, dim_);
     if (auto e = root_.get("damping")) spec_.damping = get_non_negative(ctx_, *e);
+    read_fluids(ctx_, root_, regions, dim_, body_names_.names(), spec_);
     read_probes();
     read_time();
     read_output();

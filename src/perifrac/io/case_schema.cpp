@@ -41,6 +41,7 @@ struct SchemaStore {
   SchemaNode probe, probes;
   SchemaNode symmetry_plane, symmetry_planes;
   SchemaNode time, output;
+  SchemaNode fluid, fluids, coupling;
   SchemaNode root;
 
   SchemaStore() {
@@ -93,6 +94,13 @@ struct SchemaStore {
     probe = map_of({{"name", v}, {"point", v}, {"field", v}});
     probes = collection(SchemaNode::Kind::list, &probe, "a list of probes");
 
+    fluid = map_of({{"name", v}, {"region", &region}, {"rho0", v}, {"sound_speed", v},
+                    {"tait_exponent", v}, {"background_pressure", v}, {"viscosity", v},
+                    {"hydrostatic_initial", v}, {"C_PST", v}, {"v_max", v}, {"C_l", v},
+                    {"C_q", v}, {"C_RF", v}, {"density_reinit_every", v}});
+    fluids = collection(SchemaNode::Kind::list, &fluid, "a list of fluids");
+    coupling = map_of({{"wall_model", v}, {"slip", v}});
+
     time = map_of({{"steps", v}, {"end_time", v}, {"dt", v}, {"safety_factor", v}});
     output = map_of({{"frame_every", v}, {"series_every", v}, {"fields", v}});
 
@@ -100,7 +108,8 @@ struct SchemaStore {
                    {"materials", &materials}, {"regions", &regions}, {"bodies", &bodies},
                    {"precracks", &precracks}, {"boundary_conditions", &boundaries},
                    {"symmetry_planes", &symmetry_planes},
-                   {"gravity", v}, {"damping", v}, {"probes", &probes}, {"time", &time},
+                   {"gravity", v}, {"damping", v}, {"probes", &probes}, {"fluids", &fluids},
+                   {"coupling", &coupling}, {"time", &time},
                    {"output", &output}});
     root.expected = "a map of top-level keys (dimension, discretization, materials, ...)";
   }

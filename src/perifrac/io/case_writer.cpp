@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "perifrac/io/case_reader.hpp"
+#include "perifrac/io/case_reader_fluid.hpp"
 #include "perifrac/io/case_regions.hpp"
 #include "perifrac/io/case_yaml_util.hpp"
 
@@ -155,6 +156,8 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
     put(out, "    point: {}", vec(p.point));
     put(out, "    field: {}", yaml_string(p.field));
   }
+
+  out += fluids_yaml(spec);
 
   put(out, "time:");
   if (spec.time.steps) put(out, "  steps: {}", *spec.time.steps);

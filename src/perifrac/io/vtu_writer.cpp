@@ -246,21 +246,23 @@ void write_vtu(const std::string& path, long count, const std::vector<double>& p
   write_file_atomically(path, out);
 }
 
-void PvdSeries::add(double time, const std::string& vtu_file) {
+void PvdSeries::add(double time, const std::string& vtu_file) { add(time, vtu_file, 0); }
+
+void PvdSeries::add(double time, const std::string& vtu_file, int part) {
   // The frame is recorded before the rewrite: if the write fails the .vtu
   // itself exists, so the next successful add() will list it.
-  frames_.emplace_back(time, vtu_file);
+  frames_.push_back({time, vtu_file, part});
 
   std::string out;
   out.reserve(200 + frames_.size() * (80 + vtu_file.size()));
   out += "<?xml version=\"1.0\"?>\n";
   out += "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
   out += "  <Collection>\n";
-  for (const auto& [t, file] : frames_) {
+  for (const auto& [t, file, index] : frames_) {
     // "{}" is fmt's shortest representation that round-trips, i.e. full
     // precision without trailing noise (1e-08, not 1.0000000000000000209e-08).
-    out += fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n", t,
-                       xml_escape(file));
+    out += fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"{}\" file=\"{}\"/>\n", t,
+                       index, xml_escape(file));
   }
   out += "  </Collection>\n";
   out += "</VTKFile>\n";

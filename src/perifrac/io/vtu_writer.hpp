@@ -18,10 +18,17 @@ class PvdSeries {
   explicit PvdSeries(std::string pvd_path) : path_(std::move(pvd_path)) {}
   // `vtu_file` relative to the .pvd's directory.
   void add(double time, const std::string& vtu_file);
+  // Same, as part `part` of the timestep (e.g. 0 = solid points, 1 = fluid points).
+  void add(double time, const std::string& vtu_file, int part);
 
  private:
+  struct Frame {
+    double time;
+    std::string file;
+    int part;
+  };
   std::string path_;
-  std::vector<std::pair<double, std::string>> frames_;
+  std::vector<Frame> frames_;
 };
 
 }  // namespace perifrac

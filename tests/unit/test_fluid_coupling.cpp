@@ -1,0 +1,110 @@
+// The fluid wired into Simulation (src/perifrac/coupling): a column at rest in a
+// rigid tank stays at rest; fluid pushing on a free solid block conserves the
+// total momentum (the reaction on the solid is equal and opposite); the guard.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "perifrac/app/simulation.hpp"
+#include "perifrac/core/error.hpp"
+#include "perifrac/io/case_reader.hpp"
+
+namespace perifrac {
+namespace {
+
+const char* kTank = R"(dimension: 2
+discretization: {spacing: 0.01}
+materials: {m: {density: 1000, youngs_modulus: 1e6, poisson_ratio: 0.25}}
+bodies:
+  - name: tank
+    material: m
+    rigid: true
+    region:
+      difference:
+        base: {box: {min: [-0.03, -0.03], max: [0.13, 0.15]}}
+        minus: [{box: {min: [0, 0], max: [0.1, 0.2]}}]
+fluids:
+  - {name: water, region: {box: {min: [0, 0], max: [0.1, 0.1]}}, rho0: 1000, sound_speed: 15,
+     hydrostatic_initial: true, C_l: 2}
+gravity: [0, -9.81]
+time: {steps: 400}
+)";
+
+TEST(FluidCoupling, TankAtRestStaysAtRest) {
+  const CaseSpec spec = read_case_text(kTank, "tank.yaml");
+  Simulation<2> sim(spec);
+  ASSERT_NE(sim.fluid(), nullptr);
+  EXPECT_EQ(sim.fluid()->points().size(), 100u);
+  sim.initialise();
+  const double m0 = sim.fluid()->report(sim.points()).mass;
+  for (long s = 0; s < sim.total_steps(); ++s) sim.step();
+  const FluidReport r = sim.fluid()->report(sim.points());
+  EXPECT_EQ(r.penetrations, 0);
+  EXPECT_DOUBLE_EQ(r.mass, m0);
+  double vmax = 0, err = 0, n = 0;
+  const auto& p = sim.fluid()->points();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    vmax = std::max(vmax, p.velocity[i].norm());
+    if (p.position[i][1] < 0.07) {
+      const double exact = 1000 * 9.81 * (0.1 - p.position[i][1]);
+      err += std::pow(p.pressure[i] - exact, 2);
+      n += 1;
+    }
+  }
+  EXPECT_LT(vmax, 0.01 * std::sqrt(9.81 * 0.1));
+  EXPECT_LT(std::sqrt(err / n) / (1000 * 9.81 * 0.1), 0.03);
+}
+
+// A free (non-rigid) solid block beside a pressurised fluid patch, no gravity:
+// fluid + solid momentum stays at zero.
+TEST(FluidCoupling, ReactionConservesMomentum) {
+  for (const char* model : {"adami", "paper"}) {
+    const std::string text = std::string(R"(dimension: 2
+discretization: {spacing: 0.01}
+materials: {m: {density: 1000, youngs_modulus: 1e5, poisson_ratio: 0.25}}
+bodies:
+  - {name: block, material: m, region: {box: {min: [0.1, 0], max: [0.16, 0.1]}}}
+fluids:
+  - {name: water, region: {box: {min: [0, 0], max: [0.1, 0.1]}}, rho0: 1000, sound_speed: 10,
+     background_pressure: 500, C_RF: 0.01}
+coupling: {wall_model: )") + model + R"(}
+time: {steps: 100}
+)";
+    Simulation<2> sim(read_case_text(text, "push.yaml"));
+    // Sum of V f over the solid: the reaction (the bond forces sum to zero).
+    auto solid_force = [&sim] {
+      Vec<2> f = Vec<2>::Zero();
+      for (std::size_t i = 0; i < sim.real_points(); ++i) f += sim.points().volume[i] * sim.points().force[i];
+      return f;
+    };
+    sim.initialise();
+    const Vec<2> f0 = solid_force();
+    for (long s = 0; s < sim.total_steps(); ++s) sim.step();
+    Vec<2> pf = Vec<2>::Zero(), ps = Vec<2>::Zero();
+    const auto& f = sim.fluid()->points();
+    for (std::size_t i = 0; i < f.size(); ++i) pf += f.mass[i] * f.velocity[i];
+    const auto& s = sim.points();
+    for (std::size_t i = 0; i < sim.real_points(); ++i) ps += s.density[i] * s.volume[i] * s.velocity[i];
+    SCOPED_TRACE(model);
+    EXPECT_GT(ps[0], 1e-4);  // the block was pushed
+    // The solid (leapfrog) has had dt sum F^k - dt/2 F^0 + dt/2 F^n of the pair forces,
+    // the fluid (symplectic Euler) dt sum F^k: correct for the half kicks.
+    const Vec<2> balance = pf + ps - 0.5 * sim.dt() * (solid_force() - f0);
+    EXPECT_LT(balance.norm(), 1e-9 * ps.norm()) << "pf " << pf.transpose() << " ps " << ps.transpose();
+  }
+}
+
+TEST(FluidCoupling, GuardNamesThePoint) {
+  CaseSpec spec = read_case_text(kTank, "tank.yaml", {"time.dt=0.01"});
+  Simulation<2> sim(spec);
+  sim.initialise();
+  try {
+    for (long s = 0; s < 400; ++s) sim.step();
+    FAIL() << "no NumericalError";
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("fluid"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace perifrac
