@@ -5,6 +5,8 @@
 #include <cmath>
 #include <random>
 
+#include "fluid_test_support.hpp"
+
 #include "perifrac/fluid/fluid_filters.hpp"
 #include "perifrac/fluid/fluid_forces.hpp"
 #include "perifrac/fluid/fluid_kinematics.hpp"
@@ -17,35 +19,9 @@ constexpr double kRho0 = 1000.0;
 
 template <int D>
 FluidPoints<D> lattice_block(int side, double dx, double jitter, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-jitter * dx, jitter * dx);
-  FluidPoints<D> pts;
-  long total = 1;
-  for (int d = 0; d < D; ++d) total *= side;
-  pts.resize(static_cast<std::size_t>(total));
-  for (long k = 0; k < total; ++k) {
-    long rest = k;
-    for (int d = 0; d < D; ++d) {
-      pts.position[k][d] = static_cast<double>(rest % side) * dx + u(rng);
-      rest /= side;
-    }
-    pts.global_id[k] = k;
-    pts.mass[k] = kRho0 * std::pow(dx, D);
-    pts.density[k] = kRho0;
-  }
-  pts.update_volumes();
-  return pts;
+  return testing::lattice_block<D>(side, dx, jitter, seed, kRho0);
 }
-
-template <int D>
-bool deep_inside(long k, int side, int layers) {
-  for (int d = 0; d < D; ++d) {
-    const long c = k % side;
-    if (c < layers || c >= side - layers) return false;
-    k /= side;
-  }
-  return true;
-}
+using testing::deep_inside;
 
 template <int D>
 long site(const Eigen::Matrix<long, D, 1>& c, int side) {
