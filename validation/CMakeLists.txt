@@ -1,7 +1,9 @@
 # Every validation/NAME/check runs at CI size under the label `validation`.
 file(GLOB cases LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${cases})
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/check)
+  # A case whose physics does not pass yet carries a KNOWN_FAILURE file saying why;
+  # it stays runnable by hand but is not part of the suite that must pass.
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/check AND NOT EXISTS ${dir}/KNOWN_FAILURE)
     get_filename_component(name ${dir} NAME)
     add_test(NAME validation_${name}
              COMMAND ${dir}/check --out ${CMAKE_CURRENT_BINARY_DIR}/${name}

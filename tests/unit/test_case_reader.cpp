@@ -698,6 +698,50 @@ TEST(CaseErrors, FluidValues) {
   EXPECT_EQ(read_error(base, {"fluids.1.name=water"}).key(), "fluids.1.name");
 }
 
+TEST(CaseReader, FluidProbes) {
+  const CaseSpec s = read(std::string(kFluidCase) +
+                          "probes:\n"
+                          "  - {name: front, field: fluid_front, axis: y}\n"
+                          "  - {name: edge, field: fluid_front, axis: x, min_neighbours: 5}\n"
+                          "  - {name: bottom, field: pressure, point: [0.05, 0.01]}\n");
+  ASSERT_EQ(s.probes.size(), 3u);
+  EXPECT_EQ(std::tuple(s.probes[0].field, s.probes[0].axis, s.probes[0].min_neighbours),
+            std::tuple(std::string("fluid_front"), 1, 3L));
+  EXPECT_EQ(std::tuple(s.probes[1].axis, s.probes[1].min_neighbours), std::tuple(0, 5L));
+  EXPECT_EQ(s.probes[2].field, "pressure");
+  EXPECT_EQ(s.probes[2].point, Vec3(0.05, 0.01, 0));
+  const std::string resolved = resolved_case_yaml(s);
+  SCOPED_TRACE(resolved);
+  const CaseSpec back = read(resolved);
+  ASSERT_EQ(back.probes.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k)
+    EXPECT_EQ(std::tuple(back.probes[k].name, back.probes[k].field, back.probes[k].axis,
+                         back.probes[k].min_neighbours, back.probes[k].point),
+              std::tuple(s.probes[k].name, s.probes[k].field, s.probes[k].axis,
+                         s.probes[k].min_neighbours, s.probes[k].point));
+  EXPECT_EQ(resolved_case_yaml(back), resolved);
+}
+
+TEST(CaseErrors, FluidProbeValues) {
+  const std::string base = std::string(kFluidCase) + "probes:\n  - {name: f, field: fluid_front, axis: x}\n";
+  EXPECT_EQ(read_error(base, {"probes.0.axis=z"}).key(), "probes.0.axis");
+  EXPECT_EQ(read_error(base, {"probes.0.min_neighbours=-1"}).key(), "probes.0.min_neighbours");
+  EXPECT_EQ(read_error(base, {"probes.0.point=[0, 0]"}).key(), "probes.0.point");
+  const std::string pressure = std::string(kFluidCase) +
+                               "probes:\n  - {name: p, field: pressure, point: [0, 0]}\n";
+  EXPECT_EQ(read_error(pressure, {"probes.0.axis=x"}).key(), "probes.0.axis");
+  // A fluid probe needs a fluid.
+  EXPECT_EQ(read_error(std::string(kMinimal) + "probes:\n  - {field: pressure, point: [0, 0]}\n").key(),
+            "probes.0.field");
+}
+
+TEST(CaseReader, SurfaceDensityFloor) {
+  EXPECT_FALSE(read(kFluidCase).fluids[0].surface_density_floor);
+  const CaseSpec s = read(kFluidCase, {"fluids.0.surface_density_floor=true"});
+  EXPECT_TRUE(s.fluids[0].surface_density_floor);
+  EXPECT_TRUE(read(resolved_case_yaml(s)).fluids[0].surface_density_floor);
+}
+
 // ---- tests/bad_input: every file must fail where its first line says. ----
 
 struct BadInput {

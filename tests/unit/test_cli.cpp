@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -259,6 +260,56 @@ TEST(Cli, UnstableTimeStepExitsThree) {
     EXPECT_TRUE(contains(pvd, "frames/" + frame.filename().string())) << frame;
   for (const auto& entry : fs::recursive_directory_iterator(out))
     EXPECT_FALSE(contains(entry.path().filename().string(), ".tmp.")) << entry.path();
+}
+
+}  // namespace
+}  // namespace perifrac
+
+namespace perifrac {
+namespace {
+
+// Fluid probes (docs/case-file.md): a hydrostatic column at t = 0.
+const char* kFluidProbeCase = R"(dimension: 2
+discretization: {spacing: 0.01}
+materials: {m: {density: 1000, youngs_modulus: 1e6, poisson_ratio: 0.25}}
+bodies:
+  - {name: tank, material: m, rigid: true, region: {box: {min: [-0.03, -0.03], max: [0.23, 0]}}}
+fluids:
+  - {name: water, region: {box: {min: [0, 0], max: [0.2, 0.2]}}, rho0: 1000, sound_speed: 20,
+     hydrostatic_initial: true}
+gravity: [0, -10]
+time: {steps: 0}
+probes:
+  - {name: front, field: fluid_front, axis: x}
+  - {name: top, field: fluid_front, axis: y, min_neighbours: 1000}
+  - {name: mid, field: pressure, point: [0.1, 0.1]}
+  - {name: dry, field: pressure, point: [1, 1]}
+)";
+
+TEST(Cli, FluidProbesInTheSeries) {
+  TempDir dir;
+  write(dir / "fluid.yaml", kFluidProbeCase);
+  const fs::path out = dir / "out";
+  const Result r = perifrac({"run", (dir / "fluid.yaml").string(), "-o", out.string()}, dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::istringstream series(slurp(out / "series.csv"));
+  std::string header, row;
+  std::getline(series, header);
+  std::getline(series, row);
+  std::istringstream names(header), values(row);
+  std::string name, value;
+  std::map<std::string, double> v;
+  while (std::getline(names, name, ',') && std::getline(values, value, ',')) v[name] = std::stod(value);
+  ASSERT_TRUE(v.count("front_front_x") && v.count("top_front_y") && v.count("mid_pressure") &&
+              v.count("mid_support") && v.count("dry_pressure") && v.count("dry_support"))
+      << header;
+  EXPECT_NEAR(v["front_front_x"], 0.195, 1e-12);  // the last column of nodes
+  EXPECT_NEAR(v["top_front_y"], 0.195, 1e-12);    // no point has 1000 neighbours: the top
+  // Interior, symmetric support: the average of the linear hydrostatic field is its value.
+  EXPECT_NEAR(v["mid_pressure"], 1000 * 10 * 0.1, 0.02 * 1000) << row;
+  EXPECT_NEAR(v["mid_support"], 1.0, 0.02);
+  EXPECT_EQ(v["dry_pressure"], 0.0);
+  EXPECT_EQ(v["dry_support"], 0.0);
 }
 
 }  // namespace

@@ -102,6 +102,9 @@ struct ProbeSpec {
   std::string name;
   Vec3 point = Vec3::Zero();
   std::string field;  // displacement | velocity | damage (vector fields write every component)
+                      // | pressure (fluid, kernel-averaged at point) | fluid_front (no point)
+  int axis = 0;            // fluid_front: the axis along which the front is measured
+  long min_neighbours = 3; // fluid_front: fluid neighbours within delta a front point needs
   SourceRef source;
 };
 
@@ -122,6 +125,10 @@ struct FluidSpec {
   double quadratic_viscosity = 0;   // C_q
   double repulsion = 0.01;          // C_RF (Eq. 33)
   long density_reinit_every = 0;    // Shepard filter (Eq. 24) every N steps; 0 = off
+  // Free-surface points (support ratio below the surface threshold) never drop below
+  // the density of p = 0: a free surface cannot hold tension, so a density below it there
+  // is the truncated continuity sum, not physics (docs/fluid.md). Off by default.
+  bool surface_density_floor = false;
   SourceRef source;
 };
 

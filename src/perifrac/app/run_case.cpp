@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <utility>
 #include <nlohmann/json.hpp>
 
 #include "perifrac/app/commands.hpp"
@@ -27,7 +29,55 @@ template <int D>
 struct ProbeColumns {
   std::string field;
   Index point = 0;
+  Vec<D> at = Vec<D>::Zero();  // pressure probes: the probe's point
+  int axis = 0;                // fluid_front
+  long min_neighbours = 3;     // fluid_front
 };
+
+// Kernel-averaged fluid pressure at x (docs/case-file.md, probes): the Shepard average
+// sum w V p / sum w V over the fluid points within the horizon delta of x, with the
+// fluid's influence function w. Returns {pressure, support}, support = sum w V over the
+// full-lattice value (1 inside the fluid, 0 where no fluid is within delta: then p = 0).
+template <int D>
+std::pair<double, double> probe_pressure(const FluidSolidStep<D>& fluid, const Vec<D>& x,
+                                         double delta, double full_support) {
+  const FluidPoints<D>& fp = fluid.points();
+  const FluidInfluence influence = make_fluid_influence(fluid.material(), fluid.spacing());
+  double num = 0, den = 0;
+  const double delta2 = delta * delta;
+  for (std::size_t i = 0; i < fp.size(); ++i) {
+    const double r2 = (fp.position[i] - x).squaredNorm();
+    if (r2 > delta2) continue;
+    const double w = influence.from_r2(r2) * fp.volume[i];
+    num += w * fp.pressure[i];
+    den += w;
+  }
+  return {den > 0 ? num / den : 0.0, full_support > 0 ? den / full_support : 0.0};
+}
+
+// The fluid front along `axis`: the largest coordinate of a fluid point that has at
+// least `min_neighbours` other fluid points within delta (isolated droplets and
+// splashes do not count). Candidates are tried from the largest coordinate down, so
+// this costs O(k N) for the k points tried. Without any such point: the largest
+// coordinate of any fluid point (0 if there is no fluid).
+template <int D>
+double probe_front(const FluidPoints<D>& fp, int axis, long min_neighbours, double delta) {
+  const std::size_t n = fp.size();
+  if (n == 0) return 0.0;
+  std::vector<Index> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<Index>(i);
+  std::sort(order.begin(), order.end(),
+            [&](Index a, Index b) { return fp.position[a][axis] > fp.position[b][axis]; });
+  const double delta2 = delta * delta;
+  for (const Index i : order) {
+    long count = 0;
+    for (std::size_t j = 0; j < n && count < min_neighbours; ++j)
+      if (j != static_cast<std::size_t>(i) && (fp.position[j] - fp.position[i]).squaredNorm() <= delta2)
+        ++count;
+    if (count >= min_neighbours) return fp.position[i][axis];
+  }
+  return fp.position[order[0]][axis];
+}
 
 template <int D>
 class CaseRunner {
@@ -69,6 +119,19 @@ std::vector<std::string> CaseRunner<D>::series_columns() {
   for (const ProbeSpec& probe : sim_.spec().probes) {
     ProbeColumns<D> columns_of_probe;
     columns_of_probe.field = probe.field;
+    if (probe.field == "pressure" || probe.field == "fluid_front") {
+      for (int d = 0; d < D; ++d) columns_of_probe.at[d] = probe.point[d];
+      columns_of_probe.axis = probe.axis;
+      columns_of_probe.min_neighbours = probe.min_neighbours;
+      if (probe.field == "pressure") {
+        columns.push_back(probe.name + "_pressure");
+        columns.push_back(probe.name + "_support");
+      } else {
+        columns.push_back(fmt::format("{}_front_{}", probe.name, kAxes[probe.axis]));
+      }
+      probes_.push_back(columns_of_probe);
+      continue;
+    }
     double best = 1e300;
     for (std::size_t i = 0; i < sim_.real_points(); ++i) {
       double dist = 0;
@@ -106,8 +169,16 @@ void CaseRunner<D>::add_series_row() {
     row.insert(row.end(), {r.mass, r.kinetic, r.potential, static_cast<double>(r.penetrations)});
   }
   const auto& points = sim_.points();
+  const double delta = sim_.spec().horizon();
   for (const auto& probe : probes_) {
-    if (probe.field == "damage") {
+    if (probe.field == "pressure") {
+      const auto [p, support] =
+          probe_pressure(*sim_.fluid(), probe.at, delta, sim_.fluid()->full_support());
+      row.push_back(p);
+      row.push_back(support);
+    } else if (probe.field == "fluid_front") {
+      row.push_back(probe_front(sim_.fluid()->points(), probe.axis, probe.min_neighbours, delta));
+    } else if (probe.field == "damage") {
       row.push_back(points.damage[probe.point]);
     } else {
       for (int d = 0; d < D; ++d)

@@ -34,6 +34,7 @@ FluidMaterial material_of(const FluidSpec& f, double horizon_factor) {
   m.v_max = f.v_max;
   m.C_RF = f.repulsion;
   m.reinit_interval = static_cast<int>(f.density_reinit_every);
+  m.surface_density_floor = f.surface_density_floor;
   m.horizon_factor = horizon_factor;
   return m;
 }
@@ -342,10 +343,31 @@ void FluidSolidStep<D>::advance(const PointStore<D>& solid, double dt) {
     points_.density[i] += dt * fields_.density_rate[i];
     points_.position[i] += dt * points_.velocity[i];
   }
+  if (material_.surface_density_floor) {
+    // The free surface is at p = 0: a density below rho(p = 0) on a surface point comes
+    // from the truncated continuity sum (no tension to restore it), not from physics.
+    const double rho_free = tait_density(material_, 0.0);
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i)
+      if ((points_.flags[i] & kFluidSurface) && points_.density[i] < rho_free)
+        points_.density[i] = rho_free;
+  }
   points_.update_volumes();
   if (shift) {
+    // Wall points are not in the shift sum, so it would push a point next to a wall into
+    // the wall (the dam break leaked through its bottom): points with a wall neighbour
+    // (wall families of the last compute()) are not shifted. Their flag is set for this
+    // call only; points the user excluded stay excluded.
+    std::vector<Index> held;
+    for (long i = 0; i < n; ++i)
+      if (static_cast<std::size_t>(i + 1) < wall_offset_.size() && wall_offset_[i + 1] > wall_offset_[i] &&
+          !(points_.flags[i] & kFluidNoShift)) {
+        points_.flags[i] |= kFluidNoShift;
+        held.push_back(static_cast<Index>(i));
+      }
     compute_shift(points_, fam, material_, dx_, dt, material_.v_max, fields_);
     apply_shift(points_, fields_);
+    for (const Index i : held) points_.flags[i] &= static_cast<std::uint8_t>(~kFluidNoShift);
   }
 }
 

@@ -38,6 +38,9 @@ class FluidSolidStep {
   bool empty() const { return points_.size() == 0; }
   const FluidPoints<D>& points() const { return points_; }
   const FluidMaterial& material() const { return material_; }
+  double spacing() const { return dx_; }
+  // sum omega V over a full lattice family, the point itself included (probe support).
+  double full_support() const { return ref_.gamma0 + ref_.cell_volume; }
   // The fluid's stable time step (acoustic CFL, viscous, gravity terms).
   double time_step() const;
 

@@ -74,6 +74,8 @@ struct FluidMaterial {
   double C_RF = 0.01;
   // Density re-initialisation (Eq. 24) every this many steps; 0 = never.
   int reinit_interval = 0;
+  // Surface points (kFluidSurface) keep rho >= rho(p = 0) after each continuity step.
+  bool surface_density_floor = false;
   // Influence function (Eq. 4, Gaussian) and horizon delta = horizon_factor * dx.
   double alpha = 0.4;
   double horizon_factor = 3.0;

@@ -461,9 +461,35 @@ class Reader {
       const MapView m(ctx_, items[i]);
       ProbeSpec probe;
       probe.name = entry_name(m, "probe", i, names);
-      probe.point = get_vector(ctx_, m.require("point"), dim_);
-      static const std::vector<std::string> fields = {"displacement", "velocity", "damage"};
-      probe.field = fields[get_choice(ctx_, m.require("field"), fields, "probe field")];
+      static const std::vector<std::string> fields = {"displacement", "velocity", "damage",
+                                                      "pressure", "fluid_front"};
+      const Entry field = m.require("field");
+      probe.field = fields[get_choice(ctx_, field, fields, "probe field")];
+      const bool fluid_probe = probe.field == "pressure" || probe.field == "fluid_front";
+      if (fluid_probe && spec_.fluids.empty())
+        ctx_.fail(field.value, field.path,
+                  fmt::format("probe field '{}' needs a fluid (the case has no fluids)", probe.field));
+      if (probe.field == "fluid_front") {
+        // A front has no point: it is the largest coordinate along `axis` of a fluid
+        // point with at least `min_neighbours` fluid points within the horizon.
+        if (auto e = m.get("point"))
+          ctx_.fail(e->key, e->path, "a fluid_front probe takes no point (give axis)");
+        static const std::vector<std::string> axes3 = {"x", "y", "z"};
+        static const std::vector<std::string> axes2 = {"x", "y"};
+        probe.axis = static_cast<int>(
+            get_choice(ctx_, m.require("axis"), dim_ == 3 ? axes3 : axes2, "axis"));
+        if (auto e = m.get("min_neighbours")) {
+          const long count = get_integer(ctx_, *e);
+          if (count < 0)
+            ctx_.fail(e->value, e->path, fmt::format("min_neighbours must be >= 0, got {}", count));
+          probe.min_neighbours = count;
+        }
+      } else {
+        probe.point = get_vector(ctx_, m.require("point"), dim_);
+        for (const char* key : {"axis", "min_neighbours"})
+          if (auto e = m.get(key))
+            ctx_.fail(e->key, e->path, fmt::format("'{}' applies only to fluid_front probes", key));
+      }
       probe.source = ctx_.ref(items[i].key, items[i].path);
       spec_.probes.push_back(std::move(probe));
     }

@@ -91,13 +91,14 @@ struct SchemaStore {
     symmetry_plane = map_of({{"axis", v}, {"position", v}, {"region", &region}});
     symmetry_planes = collection(SchemaNode::Kind::list, &symmetry_plane, "a list of symmetry planes");
 
-    probe = map_of({{"name", v}, {"point", v}, {"field", v}});
+    probe = map_of({{"name", v}, {"point", v}, {"field", v}, {"axis", v}, {"min_neighbours", v}});
     probes = collection(SchemaNode::Kind::list, &probe, "a list of probes");
 
     fluid = map_of({{"name", v}, {"region", &region}, {"rho0", v}, {"sound_speed", v},
                     {"tait_exponent", v}, {"background_pressure", v}, {"viscosity", v},
                     {"hydrostatic_initial", v}, {"C_PST", v}, {"v_max", v}, {"C_l", v},
-                    {"C_q", v}, {"C_RF", v}, {"density_reinit_every", v}});
+                    {"C_q", v}, {"C_RF", v}, {"density_reinit_every", v},
+                    {"surface_density_floor", v}});
     fluids = collection(SchemaNode::Kind::list, &fluid, "a list of fluids");
     coupling = map_of({{"wall_model", v}, {"slip", v}});
 

@@ -153,8 +153,13 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
   put(out, "{}", spec.probes.empty() ? "probes: []" : "probes:");
   for (const ProbeSpec& p : spec.probes) {
     put(out, "  - name: {}", yaml_string(p.name));
-    put(out, "    point: {}", vec(p.point));
     put(out, "    field: {}", yaml_string(p.field));
+    if (p.field == "fluid_front") {
+      put(out, "    axis: {}", std::string(1, "xyz"[p.axis]));
+      put(out, "    min_neighbours: {}", p.min_neighbours);
+    } else {
+      put(out, "    point: {}", vec(p.point));
+    }
   }
 
   out += fluids_yaml(spec);
