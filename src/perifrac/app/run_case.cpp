@@ -86,7 +86,7 @@ class CaseRunner {
       : sim_(sim), out_(std::move(out_dir)), stem_(std::move(stem)),
         pvd_((fs::path(out_) / (stem_ + ".pvd")).string()) {}
 
-  int run(const RunOptions& options, std::string resolved_yaml);
+  int run(const std::string& resolved_yaml);
 
  private:
   std::vector<std::string> series_columns();
@@ -273,8 +273,7 @@ void CaseRunner<D>::write_summary(const std::string& status, const std::string& 
 }
 
 template <int D>
-int CaseRunner<D>::run(const RunOptions& options, std::string resolved_yaml) {
-  (void)options;
+int CaseRunner<D>::run(const std::string& resolved_yaml) {
   (void)selected_fields();  // an unknown field name is bad input: fail before writing anything
   fs::create_directories(fs::path(out_) / "frames");
   write_file_atomically((fs::path(out_) / "case.resolved.yaml").string(), resolved_yaml);
@@ -332,7 +331,7 @@ int run_dimension(const CaseSpec& spec, const RunOptions& options) {
   const std::string out = options.output_dir.empty() ? default_output_dir(options.case_path)
                                                      : options.output_dir;
   CaseRunner<D> runner(sim, out, fs::path(options.case_path).stem().string());
-  return runner.run(options, resolved_case_yaml(spec));
+  return runner.run(resolved_case_yaml(spec));
 }
 
 template <int D>
