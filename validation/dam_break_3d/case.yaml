@@ -20,38 +20,21 @@
 # 110) for the surge front; 4400 steps to t = 0.4 s.
 #
 # Parameters as the 2D case (validation/dam_break_2d; paper Table 1): rho0 998, n 7,
-# g 9.8, v_max 2.38 m/s; tank steel (rho 8000, K 160 GPa, nu 0.3; rigid, so
-# only for the record) -- except particle shifting, C_PST = 0 here instead of the paper's
-# 0.01: wall points do not enter the shift sum (docs/coupling.md, Limitations), so every
-# fluid point next to a wall is shifted into it. In 3D a third of the column touches a
-# wall and with C_PST 0.01 the run goes wrong at once: at t = 0.02 s the fluid's kinetic
-# energy is 0.98 J against 0.04 J of potential energy released, and 618 fluid points sit
-# inside the walls (a column at rest in a closed tank does the same: 1.25 J, 900).
-# With C_PST 0 the same 0.02 s gives 0.084 J against 0.074 J and no penetration.
-# Choices (NOTES §3, docs/coupling.md), the same as the 2D case:
-# - wall_model adami (the paper's own wall force fails the hydrostatic tank).
-# - slip free_slip: inviscid water (viscosity 0).
-# - artificial viscosity C_l = 2 on fluid-fluid bonds only (never on wall bonds), a Shepard
-#   filter every 5 steps and C_RF = 0.1 (ten times the paper's repulsion): unlike the 2D case
-#   (C_l 0.5, no filter, C_RF 0.01), the 3D run needs all three to get as far as it does
-#   (see "Known failure" below).
-#
-# Known failure (open problem, code side): at this size no parameter set we tried reaches
-# t = 0.4 s. A free-surface point at an edge of the collapsing column (the top-front edge,
-# usually next to a side wall), at the thin surge tip, or in the jet off the obstacle loses
-# density by continuity alone (its pressure is clamped at 0, the filter skips surface
-# points) until the guard rho/rho0 >= 0.5 stops the run (exit 3). Runs to the failure
-# (t_fail; max penetrations before it), dx 12 mm, C_PST 0 unless noted:
-#   C_l 0.5, no filter, C_RF 0.01 (2D set)  0.091 s; 0   | same + no_slip          0.063 s; 0
-#   C_l 2, no filter                       0.118 s; 0    | C_l 0.5, filter 2       0.085 s; 0
-#   C_l 0.5, filter 5                      0.156 s; 8    | C_l 2, filter 5         0.186 s; 20
-#   C_l 2, filter 5, no_slip               0.150 s; 0    | same, c0 = 15 v_max     0.168 s; 0
-#   C_l 2, filter 5, C_q 1                 0.186 s; 18   | C_l 2, filter 5, 0.168 m wide tank
-#   C_l 0.5, filter 5, dx 9.6 mm           0.131 s; 0    |   (1 dx gaps at the sides)  0.122 s; 2
-#   C_l 2, filter 5, dx 9.6 mm             0.160 s; 11   | C_l 2, filter 5, C_RF 0.3   0.185 s; 0
-#   C_l 4, filter 5, C_RF 0.1              0.203 s; 0    | C_l 2, filter 5, C_RF 0.1 (this) 0.282 s; 0
-# The front reaches the obstacle at t ~ 0.17 s (T ~ 2.0). With C_RF 0.01 the fluid is pushed
-# into the foot of the obstacle's upstream face (2 points thick at 12 mm) on impact.
+# g 9.8, v_max 2.38 m/s; tank steel (rho 8000, K 160 GPa, nu 0.3; rigid, so only for the
+# record). Choices (NOTES §3, docs/coupling.md, docs/fluid.md), measured at this size:
+# - wall_model adami (the paper's own wall force fails the hydrostatic tank); free_slip.
+# - artificial viscosity on fluid-fluid bonds only, C_l = 0.42: C_l c0 = 10 m/s as in the 2D
+#   case (the AV's viscosity scales with C_l c0 delta, so the product, not C_l, is held
+#   fixed when c0 changes; check --full rescales C_l).
+# - density_diffusion 0.1 (delta-SPH term, docs/fluid.md) and surface_density_floor: before
+#   them (C_l 2, Shepard filter every 5 steps) a free-surface point in the jet over the
+#   obstacle lost density by continuity alone until the guard rho/rho0 >= 0.5 stopped the
+#   run at t = 0.282 s; with them the run reaches 0.4 s. No Shepard filter.
+# - C_RF = 0.1, ten times the paper's repulsion: the obstacle is only 2 points thick at
+#   12 mm; with C_RF 0.01 (and C_PST 0.01) 16 fluid points come within dx/2 of the walls
+#   and 2 enter the obstacle's cells on impact.
+# - C_PST = 0 (the paper: 0.01): fluid points with a wall neighbour are never shifted
+#   (docs/coupling.md), and shifting is a regulariser this run does without.
 dimension: 3
 discretization:
   spacing: 0.012
@@ -81,9 +64,11 @@ fluids:
     hydrostatic_initial: true
     C_PST: 0
     v_max: 2.38
-    C_l: 2
+    C_l: 0.42
     C_RF: 0.1
-    density_reinit_every: 5
+    density_reinit_every: 0
+    density_diffusion: 0.1
+    surface_density_floor: true
 coupling:
   wall_model: adami
   slip: free_slip

@@ -83,6 +83,12 @@ struct BoundarySpec {
   Vec3 body_force = Vec3::Zero();
   long ramp_steps = 0;
   bool no_fail = false;  // bonds of points in this region never break
+  // Pressure on a face (2D: a segment): the traction `pressure` on the layer of points
+  // next to the face on the side `normal` points to, as a body force density of total
+  // p x length x thickness (docs/models.md, "Face pressure"). Replaces `region`.
+  std::optional<double> pressure;  // Pa; > 0 pushes the material along `normal`
+  Vec3 face_a = Vec3::Zero(), face_b = Vec3::Zero();
+  Vec3 face_normal = Vec3::Zero();  // from the face into the loaded material (any length)
   SourceRef source;
 };
 
@@ -125,6 +131,7 @@ struct FluidSpec {
   double quadratic_viscosity = 0;   // C_q
   double repulsion = 0.01;          // C_RF (Eq. 33)
   long density_reinit_every = 0;    // Shepard filter (Eq. 24) every N steps; 0 = off
+  double density_diffusion = 0;     // delta_D of the density diffusion term (docs/fluid.md); 0 = off
   // Free-surface points (support ratio below the surface threshold) never drop below
   // the density of p = 0: a free surface cannot hold tension, so a density below it there
   // is the truncated continuity sum, not physics (docs/fluid.md). Off by default.
@@ -139,12 +146,29 @@ struct CouplingSpec {
   bool free_slip = false;  // false: no slip
 };
 
+// The opening of a crack along a face segment (2D), written to CSV (docs/case-file.md).
+struct ApertureSpec {
+  std::string name;
+  Vec3 a = Vec3::Zero(), b = Vec3::Zero();  // the face segment
+  Vec3 normal = Vec3::Zero();  // any length; the layer of points on this side is measured
+  bool symmetric = true;  // true: the other face is the mirror image (opening = 2 u.n)
+  long samples = 9;       // evenly spaced interior samples, at k/(samples+1) of the segment
+  SourceRef source;
+};
+
+enum class SolverKind { dynamic, static_relaxation };
+
 struct TimeSpec {
+  // dynamic: velocity Verlet; static_relaxation: adaptive dynamic relaxation
+  // (Kilic & Madenci 2010) until the residual is below `tolerance`.
+  SolverKind solver = SolverKind::dynamic;
+  double tolerance = 1e-6;       // static: ||f_int + f_ext|| / ||f_ext|| to stop at
+  long max_iterations = 100000;  // static: give up (exit 4) after this many
   std::optional<double> dt;  // if absent, safety_factor * stable dt
   double safety_factor = 0.8;
   std::optional<double> end_time;
-  std::optional<long> steps;  // exactly one of end_time / steps is set after reading;
-                              // 0: evaluate the initial state only
+  std::optional<long> steps;  // dynamic: exactly one of end_time / steps is set after
+                              // reading; 0: evaluate the initial state only. static: neither.
 };
 
 struct OutputSpec {
@@ -168,6 +192,7 @@ struct CaseSpec {
   std::vector<BoundarySpec> boundaries;
   std::vector<SymmetryPlaneSpec> symmetry_planes;
   std::vector<ProbeSpec> probes;
+  std::vector<ApertureSpec> apertures;
   std::vector<FluidSpec> fluids;
   CouplingSpec coupling;
   Vec3 gravity = Vec3::Zero();

@@ -1,6 +1,7 @@
 #pragma once
 // The `perifrac` subcommands, as functions returning the process exit code:
-// 0 success, 2 bad input, 3 numerical failure, 1 anything else.
+// 0 success, 2 bad input, 3 numerical failure, 4 static solver not converged
+// (time.max_iterations reached above the tolerance), 1 anything else.
 #include <string>
 #include <vector>
 

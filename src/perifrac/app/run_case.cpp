@@ -8,6 +8,7 @@
 #include <utility>
 #include <nlohmann/json.hpp>
 
+#include "perifrac/app/aperture_output.hpp"
 #include "perifrac/app/commands.hpp"
 #include "perifrac/app/progress.hpp"
 #include "perifrac/app/simulation.hpp"
@@ -94,6 +95,9 @@ class CaseRunner {
   void write_frame();
   FieldRegistry selected_fields() const;
   void write_summary(const std::string& status, const std::string& message, double wall);
+  // time.solver static: relax until the residual is below the tolerance; true if it is.
+  bool relax(long series_every, long frame_every, Progress& progress);
+  double relative_residual();
 
   Simulation<D>& sim_;
   std::string out_;
@@ -101,7 +105,11 @@ class CaseRunner {
   PvdSeries pvd_;
   std::unique_ptr<SeriesWriter> series_;
   std::vector<ProbeColumns<D>> probes_;
+  std::vector<ApertureOutput<D>> apertures_;
   long frames_ = 0;
+  double residual_ = 0;           // static: relative residual of the current iterate
+  double initial_force_norm_ = 0; // static: ||F|| at iteration 0 (fallback reference)
+  bool converged_ = false;
 };
 
 template <int D>
@@ -149,6 +157,8 @@ std::vector<std::string> CaseRunner<D>::series_columns() {
     }
     probes_.push_back(columns_of_probe);
   }
+  if (sim_.is_static())
+    for (const char* c : {"residual", "relaxation_damping"}) columns.push_back(c);
   return columns;
 }
 
@@ -187,6 +197,7 @@ void CaseRunner<D>::add_series_row() {
                           : points.position[probe.point][d] - points.reference[probe.point][d]);
     }
   }
+  if (sim_.is_static()) row.insert(row.end(), {residual_, sim_.relaxation_damping()});
   series_->add_row(row);
 }
 
@@ -235,6 +246,9 @@ void CaseRunner<D>::write_frame() {
               fluid->output_fields());
     pvd_.add(sim_.time(), fname, 1);
   }
+  for (const auto& aperture : apertures_)  // the state of the latest frame
+    write_file_atomically((fs::path(out_) / ("aperture_" + aperture.name() + ".csv")).string(),
+                          aperture.csv(points, sim_.step_index(), sim_.time()));
 }
 
 template <int D>
@@ -262,6 +276,13 @@ void CaseRunner<D>::write_summary(const std::string& status, const std::string& 
     summary["fluid_points"] = fluid->points().size();
     summary["fluid_dt"] = fluid->time_step();
   }
+  summary["solver"] = sim_.is_static() ? "static" : "dynamic";
+  if (sim_.is_static()) {
+    summary["iterations"] = sim_.step_index();
+    summary["residual"] = residual_;
+    summary["tolerance"] = sim_.spec().time.tolerance;
+    summary["converged"] = converged_;
+  }
   summary["max_damage"] = sim_.max_damage();
   summary["broken_bonds"] = sim_.broken_bond_halves() / 2;
   summary["frames"] = frames_;
@@ -273,8 +294,48 @@ void CaseRunner<D>::write_summary(const std::string& status, const std::string& 
 }
 
 template <int D>
+double CaseRunner<D>::relative_residual() {
+  const Residual r = sim_.residual();
+  if (sim_.step_index() == 0) initial_force_norm_ = r.force_norm;
+  return perifrac::relative_residual(r, initial_force_norm_);
+}
+
+template <int D>
+bool CaseRunner<D>::relax(long series_every, long frame_every, Progress& progress) {
+  const long limit = sim_.spec().time.max_iterations;
+  const double tolerance = sim_.spec().time.tolerance;
+  const long log_every = std::max(1L, limit / 20);
+  auto log = [&](const char* what) {
+    fmt::print(stderr, "perifrac: {} {}, residual {:.3e} (tolerance {:.1e}), damping {:.3g}, wall {:.1f} s\n",
+               what, sim_.step_index(), residual_, tolerance, sim_.relaxation_damping(),
+               progress.elapsed_seconds());
+  };
+  residual_ = relative_residual();
+  converged_ = residual_ <= tolerance;
+  write_frame();
+  add_series_row();
+  while (!converged_ && sim_.step_index() < limit) {
+    sim_.relax_step();
+    residual_ = relative_residual();
+    converged_ = residual_ <= tolerance;
+    const long it = sim_.step_index();
+    const bool last = converged_ || it == limit;
+    if (it % series_every == 0 || last) add_series_row();
+    if (it % frame_every == 0 || last) {
+      write_frame();
+      series_->flush();
+    }
+    if (it % log_every == 0 && !last) log("iteration");
+  }
+  log(converged_ ? "converged at iteration" : "NOT converged after iteration");
+  return converged_;
+}
+
+template <int D>
 int CaseRunner<D>::run(const std::string& resolved_yaml) {
   (void)selected_fields();  // an unknown field name is bad input: fail before writing anything
+  for (const ApertureSpec& aperture : sim_.spec().apertures)  // bad input too: before writing
+    apertures_.emplace_back(sim_.spec(), aperture, sim_.points(), sim_.real_points());
   fs::create_directories(fs::path(out_) / "frames");
   write_file_atomically((fs::path(out_) / "case.resolved.yaml").string(), resolved_yaml);
   const OutputSpec& output = sim_.spec().output;
@@ -285,17 +346,31 @@ int CaseRunner<D>::run(const std::string& resolved_yaml) {
   if (output.series_every == 0 && output.frame_every == 0) series_every = std::max(1L, total / 200);
   series_ = std::make_unique<SeriesWriter>((fs::path(out_) / "series.csv").string(), series_columns());
 
-  if (sim_.dt() > sim_.stable_dt())
+  if (!sim_.is_static() && sim_.dt() > sim_.stable_dt())
     fmt::print(stderr, "perifrac: warning: dt = {:.4g} s exceeds the estimated stable step {:.4g} s\n",
                sim_.dt(), sim_.stable_dt());
-  fmt::print(stderr, "perifrac: {} points, {} bonds, dt = {:.4g} s, {} steps, {} threads -> {}\n",
-             sim_.real_points(), sim_.bond_pairs(), sim_.dt(), total, omp_get_max_threads(), out_);
+  if (sim_.is_static())
+    fmt::print(stderr, "perifrac: {} points, {} bonds, static (adaptive dynamic relaxation, tolerance "
+               "{:.1e}, at most {} iterations), {} threads -> {}\n",
+               sim_.real_points(), sim_.bond_pairs(), sim_.spec().time.tolerance, total,
+               omp_get_max_threads(), out_);
+  else
+    fmt::print(stderr, "perifrac: {} points, {} bonds, dt = {:.4g} s, {} steps, {} threads -> {}\n",
+               sim_.real_points(), sim_.bond_pairs(), sim_.dt(), total, omp_get_max_threads(), out_);
   if (const auto* fluid = sim_.fluid())
     fmt::print(stderr, "perifrac: {} fluid points, fluid dt {:.4g} s\n", fluid->points().size(),
                fluid->time_step());
   Progress progress(total, stderr);
   try {
     sim_.initialise();
+    if (sim_.is_static()) {
+      const bool converged = relax(series_every, frame_every, progress);
+      series_->flush();
+      write_summary(converged ? "completed" : "not_converged",
+                    converged ? "" : "residual above the tolerance at max_iterations",
+                    progress.elapsed_seconds());
+      return converged ? 0 : 4;
+    }
     write_frame();
     add_series_row();
     while (sim_.step_index() < total) {
@@ -354,8 +429,12 @@ int check_dimension(const CaseSpec& spec) {
   for (const auto& law : sim.laws())
     fmt::print("material {}: critical stretch {}\n", law.name,
                law.critical_stretch > 0 ? fmt::format("{:.6g}", law.critical_stretch) : "none (unbreakable)");
-  fmt::print("stable dt {:.6g} s, dt {:.6g} s{}, {} steps\n", sim.stable_dt(), sim.dt(),
-             sim.dt() > sim.stable_dt() ? " (EXCEEDS the stable step)" : "", sim.total_steps());
+  if (sim.is_static())
+    fmt::print("solver static (adaptive dynamic relaxation): tolerance {:.3g}, at most {} iterations\n",
+               spec.time.tolerance, spec.time.max_iterations);
+  else
+    fmt::print("stable dt {:.6g} s, dt {:.6g} s{}, {} steps\n", sim.stable_dt(), sim.dt(),
+               sim.dt() > sim.stable_dt() ? " (EXCEEDS the stable step)" : "", sim.total_steps());
   fmt::print("estimated memory {:.1f} MiB ({:.0f} bytes per point)\n",
              static_cast<double>(sim.memory_bytes()) / (1024.0 * 1024.0),
              static_cast<double>(sim.memory_bytes()) / std::max<double>(1, static_cast<double>(sim.points().size())));

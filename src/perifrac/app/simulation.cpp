@@ -53,7 +53,12 @@ Simulation<D>::Simulation(const CaseSpec& spec) : spec_(spec), solid_(laws_, D) 
     auto_dt = std::min(auto_dt, fluid_dt);
   }
   dt_ = spec_.time.dt ? *spec_.time.dt : auto_dt;
-  if (spec_.time.steps)
+  if (spec_.time.solver == SolverKind::static_relaxation) {
+    // Fictitious dynamics with a unit step; the physical stable step is still reported.
+    relaxation_ = std::make_unique<DynamicRelaxation<D>>(point_stiffness(), spec_.time.safety_factor);
+    dt_ = 1.0;
+    total_steps_ = spec_.time.max_iterations;
+  } else if (spec_.time.steps)
     total_steps_ = *spec_.time.steps;
   else
     total_steps_ = static_cast<long>(std::ceil(*spec_.time.end_time / dt_ - 1e-9));
@@ -120,11 +125,21 @@ void Simulation<D>::build_points() {
 
 template <int D>
 double Simulation<D>::estimate_stable_dt() const {
-  // Silling & Askari (2005): dt_i = sqrt(2 rho / sum_j V_j C_ij), C_ij the bond's
-  // stiffness d(pair force density)/d(extension): PMB c omega / |xi|; LPS omega (B/m_i + B/m_j).
-  const long n = static_cast<long>(points_.size());
+  // Silling & Askari (2005): dt_i = sqrt(2 rho / sum_j V_j C_ij).
+  const std::vector<double> stiffness = point_stiffness();
   double dt_min = std::numeric_limits<double>::infinity();
-#pragma omp parallel for reduction(min : dt_min)
+  for (std::size_t i = 0; i < stiffness.size(); ++i)
+    if (stiffness[i] > 0) dt_min = std::min(dt_min, std::sqrt(2.0 * points_.density[i] / stiffness[i]));
+  return dt_min;
+}
+
+template <int D>
+std::vector<double> Simulation<D>::point_stiffness() const {
+  // C_ij the bond's stiffness d(pair force density)/d(extension): PMB c omega / |xi|;
+  // LPS omega (B/m_i + B/m_j + |A| D / m_i), including the dilatation coupling.
+  const long n = static_cast<long>(points_.size());
+  std::vector<double> out(points_.size(), 0.0);
+#pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     const std::int64_t begin = bonds_.offset[i], end = bonds_.offset[i + 1];
     if (begin == end) continue;
@@ -143,9 +158,9 @@ double Simulation<D>::estimate_stable_dt() const {
       }
       stiffness += c * points_.volume[j];
     }
-    if (stiffness > 0) dt_min = std::min(dt_min, std::sqrt(2.0 * points_.density[i] / stiffness));
+    out[i] = stiffness;
   }
-  return dt_min;
+  return out;
 }
 
 template <int D>
@@ -230,6 +245,24 @@ void Simulation<D>::step() {
   last_power_ = power;
   check_state();
   if (fluid_) fluid_->check(step_, time_, dt_);
+}
+
+template <int D>
+void Simulation<D>::relax_step() {
+  relaxation_->update_velocity(points_, real_count_);
+  boundaries_.enforce_velocity(points_);  // held components stay put (static: no velocities)
+  mirrors_.update_velocities(points_);
+  const long n = static_cast<long>(points_.size());
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    if (points_.flags[i] & (kRigid | kFictitious)) continue;
+    points_.position[i] += points_.velocity[i];  // unit fictitious step
+  }
+  mirrors_.update_positions(points_);
+  ++step_;
+  compute_forces(true);
+  apply_loads();
+  check_state();
 }
 
 template <int D>

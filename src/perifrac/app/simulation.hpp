@@ -10,6 +10,7 @@
 #include "perifrac/bc/boundary_set.hpp"
 #include "perifrac/bc/mirror_layers.hpp"
 #include "perifrac/coupling/fluid_solid_step.hpp"
+#include "perifrac/integrate/dynamic_relaxation.hpp"
 #include "perifrac/io/field_registry.hpp"
 #include "perifrac/model/point_store.hpp"
 #include "perifrac/neighbors/bond_family.hpp"
@@ -40,6 +41,13 @@ class Simulation {
   void initialise();
   // One velocity-Verlet step. Throws NumericalError if the state goes unstable.
   void step();
+  // time.solver static: one adaptive-dynamic-relaxation iteration (unit fictitious step;
+  // step_index() counts iterations, time() stays 0). Throws NumericalError if unstable.
+  void relax_step();
+  // The static residual of the current iterate (integrate/dynamic_relaxation.hpp).
+  Residual residual() const { return static_residual(points_, real_count_); }
+  bool is_static() const { return relaxation_ != nullptr; }
+  double relaxation_damping() const { return relaxation_ ? relaxation_->damping() : 0.0; }
   // Recomputes bond forces (and breaks bonds if allowed) at the current positions.
   void compute_forces(bool allow_breaking = true);
 
@@ -74,6 +82,8 @@ class Simulation {
  private:
   void build_points();
   double estimate_stable_dt() const;
+  // S_i = sum_j C_ij V_j: the stiffness bound behind the stable step and the ADR density.
+  std::vector<double> point_stiffness() const;
   void apply_loads();
   double external_power() const;
   void check_state() const;
@@ -87,6 +97,7 @@ class Simulation {
   MirrorLayers<D> mirrors_;
   SolidForces<D> solid_;
   std::unique_ptr<FluidSolidStep<D>> fluid_;
+  std::unique_ptr<DynamicRelaxation<D>> relaxation_;  // time.solver static only
   std::vector<BodySummary> body_summaries_;
   std::vector<std::string> body_names_;
   std::size_t real_count_ = 0;  // points [0, real_count_) are real; the rest are mirror images

@@ -1,8 +1,34 @@
 #include "perifrac/bc/boundary_set.hpp"
 
+#include "perifrac/bc/face_layer.hpp"
 #include "perifrac/core/error.hpp"
 
 namespace perifrac {
+
+namespace {
+
+// A face pressure p on a segment of length L is the traction p over the area L t of the
+// face (t the thickness): a force p L t along the normal, shared by the layer of points
+// next to the face in proportion to their volume. The body force density is then
+// p L t / sum V (= p / dx on a face along the lattice axes, docs/models.md), and the total
+// is exactly p L t whatever the lattice.
+template <int D>
+void resolve_pressure(const CaseSpec& spec, const BoundarySpec& bc, int body_filter,
+                      const PointStore<D>& points, ResolvedBoundary<D>& resolved) {
+  const FaceSegment face{bc.face_a, bc.face_b, bc.face_normal};
+  resolved.points = face_layer<D>(points, points.size(), face, spec.spacing, body_filter);
+  if (resolved.points.empty())
+    throw InputError(spec.file, bc.source.line, bc.source.column, bc.source.key + ".pressure",
+                     "the pressure face '" + bc.name + "' has no point within one spacing on "
+                     "the side of its normal");
+  double volume = 0;
+  for (Index i : resolved.points) volume += points.volume[i];
+  const double area = (bc.face_b - bc.face_a).norm() * (D == 2 ? spec.thickness : 1.0);
+  resolved.body_force = from3<D>(bc.face_normal.normalized()) * (*bc.pressure * area / volume);
+  resolved.ramp_steps = bc.ramp_steps;
+}
+
+}  // namespace
 
 template <int D>
 void BoundarySet<D>::resolve(const CaseSpec& spec, const std::vector<std::string>& body_names,
@@ -19,6 +45,11 @@ void BoundarySet<D>::resolve(const CaseSpec& spec, const std::vector<std::string
       if (body_filter < 0)
         throw InputError(spec.file, bc.source.line, bc.source.column, bc.source.key + ".body",
                          "unknown body '" + bc.body + "'");
+    }
+    if (bc.pressure) {
+      resolve_pressure(spec, bc, body_filter, points, resolved);
+      boundaries_.push_back(std::move(resolved));
+      continue;
     }
     for (std::size_t i = 0; i < points.size(); ++i) {
       if (body_filter >= 0 && points.body[i] != body_filter) continue;

@@ -9,6 +9,7 @@
 
 #include "perifrac/core/error.hpp"
 #include "perifrac/fluid/equation_of_state.hpp"
+#include "perifrac/fluid/fluid_diffusion.hpp"
 #include "perifrac/fluid/fluid_filters.hpp"
 #include "perifrac/fluid/fluid_forces.hpp"
 #include "perifrac/fluid/fluid_kinematics.hpp"
@@ -35,6 +36,7 @@ FluidMaterial material_of(const FluidSpec& f, double horizon_factor) {
   m.C_RF = f.repulsion;
   m.reinit_interval = static_cast<int>(f.density_reinit_every);
   m.surface_density_floor = f.surface_density_floor;
+  m.density_diffusion = f.density_diffusion;
   m.horizon_factor = horizon_factor;
   return m;
 }
@@ -45,7 +47,8 @@ bool same_material(const FluidSpec& a, const FluidSpec& b) {
          a.shifting == b.shifting && a.v_max == b.v_max &&
          a.linear_viscosity == b.linear_viscosity &&
          a.quadratic_viscosity == b.quadratic_viscosity && a.repulsion == b.repulsion &&
-         a.density_reinit_every == b.density_reinit_every;
+         a.density_reinit_every == b.density_reinit_every &&
+         a.density_diffusion == b.density_diffusion;
 }
 
 // Share of a solid point that acts as a wall (Eq. 32): 1 - damage; rigid points are intact.
@@ -231,9 +234,14 @@ void FluidSolidStep<D>::add_wall_shape(const PointStore<D>& solid) {
 // point's velocity (paper) or Adami's v_w = 2 v_wall - vbar for the part across the
 // bond (the part along the bond is always the wall's own, so the continuity sees the
 // wall's true normal motion); free slip keeps only the part along the bond.
+// With `density_gradient`, the wall points also enter the raw sum of grad rho with their
+// density rho_w (Adami, from the extrapolated pressure), so that the gradient next to a
+// wall sees the hydrostatic stratification continue into it.
 template <int D>
-void FluidSolidStep<D>::add_wall_velocity_gradient(const PointStore<D>& solid) {
+void FluidSolidStep<D>::add_wall_velocity_gradient(const PointStore<D>& solid,
+                                                    bool density_gradient) {
   const long n = static_cast<long>(points_.size());
+  const bool walls_rho = density_gradient && wall_rho_.size() == solid.size();
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i)
     for (std::int64_t k = wall_offset_[i]; k < wall_offset_[i + 1]; ++k) {
@@ -254,6 +262,7 @@ void FluidSolidStep<D>::add_wall_velocity_gradient(const PointStore<D>& solid) {
         }
       }
       fields_.grad_v[i].noalias() += (wall_weight_[k] * rel) * Y.transpose();
+      if (walls_rho) fields_.grad_rho[i] += (wall_weight_[k] * (wall_rho_[w] - points_.density[i])) * Y;
     }
 }
 
@@ -334,10 +343,12 @@ void FluidSolidStep<D>::advance(const PointStore<D>& solid, double dt) {
   for (long i = 0; i < n; ++i) points_.velocity[i] += (dt / points_.density[i]) * fields_.force[i];
   // Continuity with the updated velocity (symplectic order, NOTES §3), families of y^n.
   const bool shift = material_.C_PST > 0;
+  const bool gradient = shift || material_.density_diffusion > 0;
   const FluidFamily& fam = list_.family();
-  accumulate_velocity_gradient(points_, fam, omega_, fields_, shift);
-  add_wall_velocity_gradient(solid);
-  finalize_velocity_gradient(points_, fields_, shift);
+  accumulate_velocity_gradient(points_, fam, omega_, fields_, gradient);
+  add_wall_velocity_gradient(solid, gradient);
+  finalize_velocity_gradient(points_, fields_, gradient);
+  add_density_diffusion(points_, fam, omega_, material_, ref_, dx_, fields_);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     points_.density[i] += dt * fields_.density_rate[i];

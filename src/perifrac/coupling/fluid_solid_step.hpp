@@ -62,7 +62,7 @@ class FluidSolidStep {
   void wall_pressures(const PointStore<D>& solid);
   void shepard_with_walls(const PointStore<D>& solid);
   void add_wall_shape(const PointStore<D>& solid);
-  void add_wall_velocity_gradient(const PointStore<D>& solid);
+  void add_wall_velocity_gradient(const PointStore<D>& solid, bool density_gradient = false);
   void wall_forces(const PointStore<D>& solid);
 
   CaseSpec spec_;

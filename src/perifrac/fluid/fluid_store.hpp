@@ -76,6 +76,9 @@ struct FluidMaterial {
   int reinit_interval = 0;
   // Surface points (kFluidSurface) keep rho >= rho(p = 0) after each continuity step.
   bool surface_density_floor = false;
+  // Density diffusion (delta-SPH form with the gradient correction, docs/fluid.md):
+  // D rho/Dt += delta_D c0 (delta/2) * (corrected non-local Laplacian of rho); 0 = off.
+  double density_diffusion = 0.0;
   // Influence function (Eq. 4, Gaussian) and horizon delta = horizon_factor * dx.
   double alpha = 0.4;
   double horizon_factor = 3.0;

@@ -13,6 +13,7 @@
 #include "perifrac/core/error.hpp"
 #include "perifrac/io/case_elastic.hpp"
 #include "perifrac/io/case_reader_fluid.hpp"
+#include "perifrac/io/case_reader_static.hpp"
 #include "perifrac/io/case_regions.hpp"
 #include "perifrac/io/case_schema.hpp"
 #include "perifrac/io/case_yaml_util.hpp"
@@ -100,8 +101,10 @@ class Reader {
     if (auto e = root_.get("damping")) spec_.damping = get_non_negative(ctx_, *e);
     read_fluids(ctx_, root_, regions, dim_, body_names_.names(), spec_);
     read_probes();
+    read_apertures(ctx_, root_, dim_, spec_);
     read_time();
     read_output();
+    check_static_case(ctx_, root_, spec_);
     return spec_;
   }
 
@@ -393,7 +396,8 @@ class Reader {
       const MapView m(ctx_, items[i]);
       BoundarySpec bc;
       bc.name = entry_name(m, "bc", i, names);
-      bc.region = regions.read(m.require("region"));
+      read_face_pressure(ctx_, m, dim_, bc);
+      if (!bc.pressure) bc.region = regions.read(m.require("region"));
       if (auto e = m.get("body")) {
         bc.body = get_string(ctx_, *e);
         if (!body_names_.has(bc.body)) {
@@ -497,6 +501,14 @@ class Reader {
 
   void read_time() {
     const MapView m(ctx_, root_.require("time"));
+    const bool is_static = read_solver(ctx_, m, spec_.time);
+    if (auto e = m.get("safety_factor")) {
+      spec_.time.safety_factor = get_number(ctx_, *e);
+      if (!(spec_.time.safety_factor > 0 && spec_.time.safety_factor <= 1))
+        ctx_.fail(e->value, e->path,
+                  fmt::format("safety_factor must be in (0, 1], got {}", spec_.time.safety_factor));
+    }
+    if (is_static) return;  // the static solver stops on its residual, not on a clock
     const std::vector<Entry> stop = present(m, {"steps", "end_time"});
     if (stop.empty())
       ctx_.fail(m.self().key, m.self().path, "missing steps or end_time (give exactly one)");
@@ -512,12 +524,6 @@ class Reader {
       spec_.time.end_time = get_positive(ctx_, stop[0]);
     }
     if (auto e = m.get("dt")) spec_.time.dt = get_positive(ctx_, *e);
-    if (auto e = m.get("safety_factor")) {
-      spec_.time.safety_factor = get_number(ctx_, *e);
-      if (!(spec_.time.safety_factor > 0 && spec_.time.safety_factor <= 1))
-        ctx_.fail(e->value, e->path,
-                  fmt::format("safety_factor must be in (0, 1], got {}", spec_.time.safety_factor));
-    }
   }
 
   long non_negative_integer(const Entry& e) {

@@ -60,6 +60,7 @@ void read_fluids(const CaseContext& ctx, const MapView& root, RegionReader& regi
       if (auto e = m.get("C_RF")) f.repulsion = get_non_negative(ctx, *e);
       if (auto e = m.get("density_reinit_every")) f.density_reinit_every = non_negative_long(ctx, *e);
       if (auto e = m.get("surface_density_floor")) f.surface_density_floor = get_bool(ctx, *e);
+      if (auto e = m.get("density_diffusion")) f.density_diffusion = get_non_negative(ctx, *e);
       f.source = ctx.ref(items[i].key, items[i].path);
       spec.fluids.push_back(std::move(f));
     }
@@ -97,6 +98,7 @@ std::string fluids_yaml(const CaseSpec& spec) {
     put(fmt::format("    C_RF: {}", num(f.repulsion)));
     put(fmt::format("    density_reinit_every: {}", f.density_reinit_every));
     put(fmt::format("    surface_density_floor: {}", f.surface_density_floor));
+    put(fmt::format("    density_diffusion: {}", num(f.density_diffusion)));
   }
   put("coupling:");
   put(fmt::format("  wall_model: {}",

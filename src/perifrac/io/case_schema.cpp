@@ -37,7 +37,8 @@ struct SchemaStore {
   SchemaNode discretization;
   SchemaNode body, bodies;
   SchemaNode rectangle, precrack, precracks;
-  SchemaNode components, boundary, boundaries;
+  SchemaNode components, face_pressure, boundary, boundaries;
+  SchemaNode aperture, apertures;
   SchemaNode probe, probes;
   SchemaNode symmetry_plane, symmetry_planes;
   SchemaNode time, output;
@@ -83,9 +84,10 @@ struct SchemaStore {
     components = map_of({{"x", v}, {"y", v}, {"z", v}});
     components.noun = "component";
     components.expected = "a map of component to value, such as {y: 0.01}";
+    face_pressure = map_of({{"value", v}, {"face", v}, {"normal", v}});
     boundary = map_of({{"name", v}, {"region", &region}, {"body", v}, {"fixed", v},
-                       {"velocity", &components}, {"body_force", v}, {"ramp_steps", v},
-                       {"no_fail", v}});
+                       {"velocity", &components}, {"body_force", v}, {"pressure", &face_pressure},
+                       {"ramp_steps", v}, {"no_fail", v}});
     boundaries = collection(SchemaNode::Kind::list, &boundary, "a list of boundary conditions");
 
     symmetry_plane = map_of({{"axis", v}, {"position", v}, {"region", &region}});
@@ -93,23 +95,27 @@ struct SchemaStore {
 
     probe = map_of({{"name", v}, {"point", v}, {"field", v}, {"axis", v}, {"min_neighbours", v}});
     probes = collection(SchemaNode::Kind::list, &probe, "a list of probes");
+    aperture = map_of({{"name", v}, {"face", v}, {"normal", v}, {"symmetric", v}, {"samples", v}});
+    apertures = collection(SchemaNode::Kind::list, &aperture, "a list of aperture outputs");
 
     fluid = map_of({{"name", v}, {"region", &region}, {"rho0", v}, {"sound_speed", v},
                     {"tait_exponent", v}, {"background_pressure", v}, {"viscosity", v},
                     {"hydrostatic_initial", v}, {"C_PST", v}, {"v_max", v}, {"C_l", v},
                     {"C_q", v}, {"C_RF", v}, {"density_reinit_every", v},
-                    {"surface_density_floor", v}});
+                    {"surface_density_floor", v}, {"density_diffusion", v}});
     fluids = collection(SchemaNode::Kind::list, &fluid, "a list of fluids");
     coupling = map_of({{"wall_model", v}, {"slip", v}});
 
-    time = map_of({{"steps", v}, {"end_time", v}, {"dt", v}, {"safety_factor", v}});
+    time = map_of({{"solver", v}, {"steps", v}, {"end_time", v}, {"dt", v}, {"safety_factor", v},
+                   {"tolerance", v}, {"max_iterations", v}});
     output = map_of({{"frame_every", v}, {"series_every", v}, {"fields", v}});
 
     root = map_of({{"dimension", v}, {"thickness", v}, {"discretization", &discretization},
                    {"materials", &materials}, {"regions", &regions}, {"bodies", &bodies},
                    {"precracks", &precracks}, {"boundary_conditions", &boundaries},
                    {"symmetry_planes", &symmetry_planes},
-                   {"gravity", v}, {"damping", v}, {"probes", &probes}, {"fluids", &fluids},
+                   {"gravity", v}, {"damping", v}, {"probes", &probes}, {"apertures", &apertures},
+                   {"fluids", &fluids},
                    {"coupling", &coupling}, {"time", &time},
                    {"output", &output}});
     root.expected = "a map of top-level keys (dimension, discretization, materials, ...)";

@@ -8,6 +8,7 @@
 
 #include "perifrac/io/case_reader.hpp"
 #include "perifrac/io/case_reader_fluid.hpp"
+#include "perifrac/io/case_reader_static.hpp"
 #include "perifrac/io/case_regions.hpp"
 #include "perifrac/io/case_yaml_util.hpp"
 
@@ -122,6 +123,12 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
   put(out, "{}", spec.boundaries.empty() ? "boundary_conditions: []" : "boundary_conditions:");
   for (const BoundarySpec& bc : spec.boundaries) {
     put(out, "  - name: {}", yaml_string(bc.name));
+    if (bc.pressure) {  // a face pressure selects its own points and takes no other load
+      out += face_pressure_yaml(bc, dim);
+      if (!bc.body.empty()) put(out, "    body: {}", yaml_string(bc.body));
+      put(out, "    ramp_steps: {}", bc.ramp_steps);
+      continue;
+    }
     put(out, "    region: {}", region_text(bc.region, dim, "boundary condition " + bc.name));
     if (bc.body.empty())
       put(out, "    # body: (not set: every body)");
@@ -162,14 +169,22 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
     }
   }
 
+  out += apertures_yaml(spec);
   out += fluids_yaml(spec);
 
   put(out, "time:");
+  if (spec.time.solver == SolverKind::static_relaxation) {
+    put(out, "  solver: static");
+    put(out, "  tolerance: {}", num(spec.time.tolerance));
+    put(out, "  max_iterations: {}", spec.time.max_iterations);
+  } else {
+    put(out, "  solver: dynamic");
+  }
   if (spec.time.steps) put(out, "  steps: {}", *spec.time.steps);
   if (spec.time.end_time) put(out, "  end_time: {}", num(*spec.time.end_time));
   if (spec.time.dt)
     put(out, "  dt: {}", num(*spec.time.dt));
-  else
+  else if (spec.time.solver == SolverKind::dynamic)
     put(out, "  # dt: (not set: safety_factor x stable time step)");
   put(out, "  safety_factor: {}", num(spec.time.safety_factor));
 

@@ -1,0 +1,16 @@
+# expect: 14 damping
+dimension: 2
+discretization:
+  spacing: 0.1
+materials:
+  rock:
+    density: 2500
+    youngs_modulus: 1e10
+    poisson_ratio: 0.2
+bodies:
+  - name: plate
+    material: rock
+    region: {box: {min: [0, 0], max: [1, 1]}}
+damping: 0.5
+time:
+  solver: static
