@@ -106,5 +106,38 @@ TEST(FluidCoupling, GuardNamesThePoint) {
   }
 }
 
+// A fluid held at p (hold_pressure) under a solid block loads it only through the
+// coupling: the total reaction is p x the contact width (the continuum limit of the
+// Adami wall force, docs/coupling.md), and in a dynamic run held points keep density and
+// position. The fluid overhangs the block by delta on each side, so the remaining error
+// is the lattice's and the truncation at the block's corners.
+TEST(FluidCoupling, HeldFluidLoadsTheSolidWithItsPressure) {
+  const char* text = R"(dimension: 2
+discretization: {spacing: 0.01}
+materials: {m: {density: 1000, youngs_modulus: 1e9, poisson_ratio: 0.25}}
+bodies:
+  - {name: block, material: m, region: {box: {min: [0, 0], max: [0.6, 0.1]}}}
+fluids:
+  - {name: water, region: {box: {min: [-0.03, -0.06], max: [0.63, 0]}}, rho0: 1000,
+     sound_speed: 100, hold_pressure: 2e4}
+time: {steps: 20}
+)";
+  Simulation<2> sim(read_case_text(text, "held.yaml"));
+  sim.initialise();
+  Vec<2> total = Vec<2>::Zero();
+  for (std::size_t i = 0; i < sim.real_points(); ++i)
+    total += sim.points().volume[i] * sim.points().force[i];
+  const double expected = 2e4 * 0.6;  // p x width x thickness 1
+  EXPECT_NEAR(total[1], expected, 0.03 * expected);
+  EXPECT_NEAR(total[0], 0.0, 1e-9 * expected);  // symmetric about the block's centre line
+  const auto& f = sim.fluid()->points();
+  const std::vector<double> rho0 = f.density;
+  for (long s = 0; s < sim.total_steps(); ++s) sim.step();
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    EXPECT_EQ(f.density[i], rho0[i]);
+    EXPECT_EQ(f.velocity[i].norm(), 0.0);
+  }
+}
+
 }  // namespace
 }  // namespace perifrac

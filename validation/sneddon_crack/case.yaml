@@ -22,6 +22,8 @@
 #   `check` runs the whole plate too (symmetry_max_rel_diff).
 # Precrack: y = 0 from x = -1 (past the mirror points of x = 0, whose reach is below 0.4 m
 # at dx = 0.1 m; at dx = 0.2 m it is 0.74 m) to the tip at x = l.
+#   The tip lies on a cell face, so bonds pass exactly through it (to the images across
+#   y = 0): they are kept at half weight (docs/models.md, "Precracks").
 #
 # Load: the crack-face pressure as a face pressure on the layer of points next to the face
 # (docs/models.md, "Face pressure"): 17.5 MPa here; check sets 17.5 and 8.7 MPa (Table 2).

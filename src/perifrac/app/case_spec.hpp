@@ -109,8 +109,22 @@ struct ProbeSpec {
   Vec3 point = Vec3::Zero();
   std::string field;  // displacement | velocity | damage (vector fields write every component)
                       // | pressure (fluid, kernel-averaged at point) | fluid_front (no point)
+                      // | damage_front (length from point along direction)
   int axis = 0;            // fluid_front: the axis along which the front is measured
+  bool reversed = false;   // fluid_front: axis given as -x/-y/-z (the front is the smallest coordinate)
+  Vec3 direction = Vec3::Zero();  // damage_front: unit vector from `point` along the crack path
+  double threshold = 0.4;         // damage_front: damage a point needs to count as cracked
   long min_neighbours = 3; // fluid_front: fluid neighbours within delta a front point needs
+  SourceRef source;
+};
+
+// An inflow boundary of a fluid (docs/coupling.md, "Inflow"): the fluid points inside
+// `region` (the buffer) move at the prescribed `velocity`, and a new row of points is
+// created at the buffer's upstream end each time it has advanced one spacing, so that
+// the injection lasts as long as the run.
+struct InflowSpec {
+  RegionPtr region;
+  Vec3 velocity = Vec3::Zero();  // [m/s], nonzero
   SourceRef source;
 };
 
@@ -125,6 +139,10 @@ struct FluidSpec {
   double background_pressure = 0;   // p_b [Pa]
   double viscosity = 0;             // dynamic viscosity mu [Pa s]
   bool hydrostatic_initial = false; // p = rho0 |g| (H - height) at t = 0, H the region's top
+  // Held fluid: every point keeps rho = rho(p) of this pressure [Pa, above p_b], zero
+  // velocity and its position; it loads the solids through the coupling (the paper's fluid
+  // compressed against a crack, solved with the static solver). Not set: a free fluid.
+  std::optional<double> hold_pressure;
   double shifting = 0;              // C_PST (Eq. 29); 0 = off
   double v_max = 0;                 // velocity scale of the shifting [m/s]
   double linear_viscosity = 0;      // C_l (Eqs. 25-28)
@@ -136,6 +154,7 @@ struct FluidSpec {
   // the density of p = 0: a free surface cannot hold tension, so a density below it there
   // is the truncated continuity sum, not physics (docs/fluid.md). Off by default.
   bool surface_density_floor = false;
+  std::optional<InflowSpec> inflow;  // absent: no injection
   SourceRef source;
 };
 

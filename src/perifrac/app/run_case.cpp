@@ -10,6 +10,7 @@
 
 #include "perifrac/app/aperture_output.hpp"
 #include "perifrac/app/commands.hpp"
+#include "perifrac/app/front_probes.hpp"
 #include "perifrac/app/progress.hpp"
 #include "perifrac/app/simulation.hpp"
 #include "perifrac/core/error.hpp"
@@ -33,6 +34,9 @@ struct ProbeColumns {
   Vec<D> at = Vec<D>::Zero();  // pressure probes: the probe's point
   int axis = 0;                // fluid_front
   long min_neighbours = 3;     // fluid_front
+  bool reversed = false;       // fluid_front along -axis
+  Vec<D> direction = Vec<D>::Zero();  // damage_front
+  double threshold = 0.4;             // damage_front
 };
 
 // Kernel-averaged fluid pressure at x (docs/case-file.md, probes): the Shepard average
@@ -62,13 +66,16 @@ std::pair<double, double> probe_pressure(const FluidSolidStep<D>& fluid, const V
 // this costs O(k N) for the k points tried. Without any such point: the largest
 // coordinate of any fluid point (0 if there is no fluid).
 template <int D>
-double probe_front(const FluidPoints<D>& fp, int axis, long min_neighbours, double delta) {
+double probe_front(const FluidPoints<D>& fp, int axis, long min_neighbours, double delta,
+                   bool reversed) {
   const std::size_t n = fp.size();
   if (n == 0) return 0.0;
   std::vector<Index> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<Index>(i);
-  std::sort(order.begin(), order.end(),
-            [&](Index a, Index b) { return fp.position[a][axis] > fp.position[b][axis]; });
+  const double sign = reversed ? -1.0 : 1.0;  // reversed: the smallest coordinate first
+  std::sort(order.begin(), order.end(), [&](Index a, Index b) {
+    return sign * fp.position[a][axis] > sign * fp.position[b][axis];
+  });
   const double delta2 = delta * delta;
   for (const Index i : order) {
     long count = 0;
@@ -120,9 +127,11 @@ std::vector<std::string> CaseRunner<D>::series_columns() {
   for (const auto& bc : sim_.boundaries().boundaries())
     if (bc.has_constraint())
       for (int d = 0; d < D; ++d) columns.push_back(fmt::format("reaction_{}_{}", bc.name, kAxes[d]));
-  if (sim_.fluid())
+  if (sim_.fluid()) {
     for (const char* c : {"fluid_mass", "fluid_kinetic_energy", "fluid_potential_energy", "penetrations"})
       columns.push_back(c);
+    for (const std::string& c : sim_.fluid()->inflow_columns()) columns.push_back(c);
+  }
   const auto& points = sim_.points();
   for (const ProbeSpec& probe : sim_.spec().probes) {
     ProbeColumns<D> columns_of_probe;
@@ -131,12 +140,21 @@ std::vector<std::string> CaseRunner<D>::series_columns() {
       for (int d = 0; d < D; ++d) columns_of_probe.at[d] = probe.point[d];
       columns_of_probe.axis = probe.axis;
       columns_of_probe.min_neighbours = probe.min_neighbours;
+      columns_of_probe.reversed = probe.reversed;
       if (probe.field == "pressure") {
         columns.push_back(probe.name + "_pressure");
         columns.push_back(probe.name + "_support");
       } else {
         columns.push_back(fmt::format("{}_front_{}", probe.name, kAxes[probe.axis]));
       }
+      probes_.push_back(columns_of_probe);
+      continue;
+    }
+    if (probe.field == "damage_front") {
+      for (int d = 0; d < D; ++d) columns_of_probe.at[d] = probe.point[d];
+      for (int d = 0; d < D; ++d) columns_of_probe.direction[d] = probe.direction[d];
+      columns_of_probe.threshold = probe.threshold;
+      columns.push_back(probe.name + "_length");
       probes_.push_back(columns_of_probe);
       continue;
     }
@@ -177,6 +195,7 @@ void CaseRunner<D>::add_series_row() {
   if (const auto* fluid = sim_.fluid()) {
     const FluidReport r = fluid->report(sim_.points());
     row.insert(row.end(), {r.mass, r.kinetic, r.potential, static_cast<double>(r.penetrations)});
+    fluid->inflow_values(row);
   }
   const auto& points = sim_.points();
   const double delta = sim_.spec().horizon();
@@ -187,7 +206,11 @@ void CaseRunner<D>::add_series_row() {
       row.push_back(p);
       row.push_back(support);
     } else if (probe.field == "fluid_front") {
-      row.push_back(probe_front(sim_.fluid()->points(), probe.axis, probe.min_neighbours, delta));
+      row.push_back(
+          probe_front(sim_.fluid()->points(), probe.axis, probe.min_neighbours, delta, probe.reversed));
+    } else if (probe.field == "damage_front") {
+      row.push_back(probe_damage_front(points, sim_.real_points(), probe.at, probe.direction,
+                                       probe.threshold));
     } else if (probe.field == "damage") {
       row.push_back(points.damage[probe.point]);
     } else {

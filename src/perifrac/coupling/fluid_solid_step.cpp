@@ -1,6 +1,7 @@
 #include "perifrac/coupling/fluid_solid_step.hpp"
 
 #include <fmt/format.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +17,7 @@
 #include "perifrac/fluid/fluid_timestep.hpp"
 #include "perifrac/geometry/lattice.hpp"
 #include "perifrac/neighbors/cell_grid.hpp"
+#include "perifrac/neighbors/csr_transpose.hpp"
 
 namespace perifrac {
 
@@ -117,6 +119,11 @@ FluidSolidStep<D>::FluidSolidStep(const CaseSpec& spec, std::int64_t id_offset)
       points_.position[i] = from3<D>(node);
       double p = material_.p_b;
       if (fluid.hydrostatic_initial && g > 0) p += fluid.rho0 * g * (top - up.dot(points_.position[i]));
+      if (fluid.hold_pressure) {
+        p += *fluid.hold_pressure;
+        points_.flags[i] |= kFluidHeld | kFluidNoShift;
+        has_held_ = true;
+      }
       points_.density[i] = tait_density(material_, p);
       points_.mass[i] = points_.density[i] * cell_volume;
       fluid_of_point_.push_back(static_cast<int>(f));
@@ -125,6 +132,7 @@ FluidSolidStep<D>::FluidSolidStep(const CaseSpec& spec, std::int64_t id_offset)
   points_.update_volumes();
   initial_position_ = points_.position;
   fields_.resize(points_.size());
+  inflow_.setup(spec, points_, fluid_of_point_, cell_volume);  // injection (fluid_inflow.hpp)
 }
 
 template <int D>
@@ -137,30 +145,55 @@ void FluidSolidStep<D>::build_wall_families(const PointStore<D>& solid, std::siz
   solid_count_ = solid_count;
   const long n = static_cast<long>(points_.size());
   const double radius = influence_.horizon;
-  CellGrid<D> grid(solid.position, radius);
+  const CellGrid<D> grid(solid.position, radius);
+  // One search per fluid point, in parallel: each thread appends the partners of its own
+  // block of fluid points (contiguous, in order) to its own buffer, and the buffers are
+  // concatenated in thread order: the CSR of a serial build, whatever the thread count.
   wall_offset_.assign(points_.size() + 1, 0);
-  wall_partner_.clear();
-  for (long i = 0; i < n; ++i) {
-    grid.for_each_within(points_.position[i], radius, [&](Index j) {
-      if (static_cast<std::size_t>(j) < solid_count) wall_partner_.push_back(j);
-    });
-    wall_offset_[i + 1] = static_cast<std::int64_t>(wall_partner_.size());
-  }
-  const std::size_t bonds = wall_partner_.size();
-  wall_omega_.resize(bonds);
-  wall_weight_.resize(bonds);
-  wall_pair_force_.assign(bonds, Vec<D>::Zero());
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i)
-    for (std::int64_t k = wall_offset_[i]; k < wall_offset_[i + 1]; ++k) {
-      const Index w = wall_partner_[k];
-      wall_omega_[k] = influence_.from_r2((solid.position[w] - points_.position[i]).squaredNorm());
-      wall_weight_[k] = wall_omega_[k] * intact(solid, w) * solid.volume[w];
+  std::int64_t* offset = wall_offset_.data();
+  const int most = omp_get_max_threads();
+  if (wall_scratch_.size() < static_cast<std::size_t>(most)) wall_scratch_.resize(most);
+#pragma omp parallel num_threads(most)
+  {
+    const long threads = omp_get_num_threads(), t = omp_get_thread_num();
+    const long lo = n * t / threads, hi = n * (t + 1) / threads;
+    std::vector<Index>& mine = wall_scratch_[t];
+    mine.clear();
+    for (long i = lo; i < hi; ++i) {
+      grid.for_each_within(points_.position[i], radius, [&](Index w) {
+        if (static_cast<std::size_t>(w) < solid_count) mine.push_back(w);
+      });
+      offset[i + 1] = static_cast<std::int64_t>(mine.size());  // within the block, for now
     }
+#pragma omp barrier
+#pragma omp single
+    {
+      std::size_t bonds = 0;
+      for (long s = 0; s < threads; ++s) bonds += wall_scratch_[s].size();
+      wall_partner_.resize(bonds);
+      wall_omega_.resize(bonds);
+      wall_weight_.resize(bonds);
+      wall_pair_force_.assign(bonds, Vec<D>::Zero());
+    }
+    std::int64_t base = 0;
+    for (long s = 0; s < t; ++s) base += static_cast<std::int64_t>(wall_scratch_[s].size());
+    for (long i = lo; i < hi; ++i) offset[i + 1] += base;
+    std::copy(mine.begin(), mine.end(), wall_partner_.begin() + base);
+    for (long i = lo; i < hi; ++i)
+      for (std::int64_t k = offset[i]; k < offset[i + 1]; ++k) {
+        const Index w = wall_partner_[k];
+        wall_omega_[k] = influence_.from_r2((solid.position[w] - points_.position[i]).squaredNorm());
+        wall_weight_[k] = wall_omega_[k] * intact(solid, w) * solid.volume[w];
+      }
+  }
+  // Per solid point: its wall bonds in ascending fluid index, so that wall_pressures and
+  // the reaction gather (no races) and add in the order of the serial scatter they replace.
+  transpose_csr(wall_offset_, wall_partner_, solid_count, wall_t_);
 }
 
 // Adami et al. (2012): p_w = sum_f [p_f + rho_f (g - a_w).(y_w - y_f)] W / sum W,
 // clamped >= 0, rho_w = rho(p_w); and vbar_w = sum v_f W / sum W.
+// A gather per solid point over its transposed wall family (ascending fluid index).
 template <int D>
 void FluidSolidStep<D>::wall_pressures(const PointStore<D>& solid) {
   const std::size_t ns = solid.size();
@@ -168,22 +201,32 @@ void FluidSolidStep<D>::wall_pressures(const PointStore<D>& solid) {
   wall_den_.assign(ns, 0.0);
   wall_rho_.assign(ns, material_.rho0);
   wall_vbar_.assign(ns, Vec<D>::Zero());
-  const long n = static_cast<long>(points_.size());
-  for (long i = 0; i < n; ++i)
-    for (std::int64_t k = wall_offset_[i]; k < wall_offset_[i + 1]; ++k) {
-      const Index w = wall_partner_[k];
-      const Vec<D> a_w = (solid.flags[w] & kRigid) ? Vec<D>::Zero()
-                                                   : Vec<D>(solid.force[w] / solid.density[w]);
-      const double W = wall_omega_[k];
-      wall_p_[w] += W * (points_.pressure[i] +
-                         points_.density[i] * (gravity_ - a_w).dot(solid.position[w] - points_.position[i]));
-      wall_den_[w] += W;
-      wall_vbar_[w] += W * points_.velocity[i];
+  const bool static_solve = spec_.time.solver == SolverKind::static_relaxation;
+  const long nw = wall_t_.offset.empty() ? 0 : static_cast<long>(std::min(ns, wall_t_.offset.size() - 1));
+#pragma omp parallel for schedule(static)
+  for (long w = 0; w < nw; ++w) {
+    const std::int64_t begin = wall_t_.offset[w], end = wall_t_.offset[w + 1];
+    if (begin == end) continue;
+    // A static solve's force is a residual of the fictitious relaxation, not an
+    // acceleration: walls count as at rest there.
+    const bool at_rest = (solid.flags[w] & kRigid) || static_solve;
+    const Vec<D> a_w = at_rest ? Vec<D>::Zero() : Vec<D>(solid.force[w] / solid.density[w]);
+    double p = 0, den = 0;
+    Vec<D> vbar = Vec<D>::Zero();
+    for (std::int64_t s = begin; s < end; ++s) {
+      const Index i = wall_t_.row[s];
+      const double W = wall_omega_[wall_t_.entry[s]];
+      p += W * (points_.pressure[i] +
+                points_.density[i] * (gravity_ - a_w).dot(solid.position[w] - points_.position[i]));
+      den += W;
+      vbar += W * points_.velocity[i];
     }
-  for (std::size_t w = 0; w < ns; ++w) {
-    if (wall_den_[w] <= 0) continue;
-    wall_p_[w] = std::max(0.0, wall_p_[w] / wall_den_[w]);
-    wall_vbar_[w] /= wall_den_[w];
+    wall_p_[w] = p;
+    wall_den_[w] = den;
+    wall_vbar_[w] = vbar;
+    if (den <= 0) continue;
+    wall_p_[w] = std::max(0.0, p / den);
+    wall_vbar_[w] /= den;
     wall_rho_[w] = tait_density(material_, wall_p_[w]);
   }
 }
@@ -196,7 +239,7 @@ void FluidSolidStep<D>::shepard_with_walls(const PointStore<D>& solid) {
   std::vector<double> filtered(points_.size());
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
-    if (points_.flags[i] & kFluidSurface) {  // a truncated sum underestimates rho there
+    if (points_.flags[i] & (kFluidSurface | kFluidHeld)) {  // truncated sum / held density
       filtered[i] = points_.density[i];
       continue;
     }
@@ -292,18 +335,64 @@ void FluidSolidStep<D>::wall_forces(const PointStore<D>& solid) {
     }
     fields_.force[i] += sum;
   }
+  // The reaction on each solid point, gathered over its transposed wall family
+  // (ascending fluid index, as the serial scatter summed it).
   reaction_.assign(solid.size(), Vec<D>::Zero());
-  for (long i = 0; i < n; ++i)
-    for (std::int64_t k = wall_offset_[i]; k < wall_offset_[i + 1]; ++k) {
-      const Index w = wall_partner_[k];
-      if (solid.flags[w] & kRigid) continue;
-      reaction_[w] -= wall_pair_force_[k] / solid.volume[w];
+  const long nw =
+      wall_t_.offset.empty() ? 0 : static_cast<long>(std::min(solid.size(), wall_t_.offset.size() - 1));
+#pragma omp parallel for schedule(static)
+  for (long w = 0; w < nw; ++w) {
+    if (solid.flags[w] & kRigid) continue;
+    Vec<D> r = Vec<D>::Zero();
+    for (std::int64_t s = wall_t_.offset[w]; s < wall_t_.offset[w + 1]; ++s)
+      r -= wall_pair_force_[wall_t_.entry[s]] / solid.volume[w];
+    reaction_[w] = r;
+  }
+}
+
+// A held fluid keeps its density and is at rest, but it must stay against the solid it
+// loads: a crack face that opens by a sizeable share of dx under a held fluid that stays
+// put sees a weaker coupling force (the Sneddon aperture error grew with the pressure:
+// 0.023 at 1 MPa, 0.043 at 17.5 MPa, dx = 0.1 m). So each held point moves with the solid
+// around it: y = y0 + sum w u_s / sum w over the real solid points within 2 delta of y0
+// (u_s = y_s - X_s, w = omega(r/2)); with no solid point there it stays put.
+template <int D>
+void FluidSolidStep<D>::follow_solid(const PointStore<D>& solid, std::size_t solid_count) {
+  const long n = static_cast<long>(points_.size());
+  if (!follow_built_) {
+    follow_built_ = true;
+    const double radius = 2.0 * influence_.horizon;
+    CellGrid<D> grid(solid.reference, radius);
+    follow_offset_.assign(points_.size() + 1, 0);
+    for (long i = 0; i < n; ++i) {
+      if (points_.flags[i] & kFluidHeld)
+        grid.for_each_within(initial_position_[i], radius, [&](Index j) {
+          if (static_cast<std::size_t>(j) >= solid_count) return;
+          follow_partner_.push_back(j);
+          const double r2 = (solid.reference[j] - initial_position_[i]).squaredNorm();
+          follow_weight_.push_back(influence_.from_r2(0.25 * r2));
+        });
+      follow_offset_[i + 1] = static_cast<std::int64_t>(follow_partner_.size());
     }
+  }
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    if (!(points_.flags[i] & kFluidHeld) || follow_offset_[i + 1] == follow_offset_[i]) continue;
+    Vec<D> u = Vec<D>::Zero();
+    double sum = 0;
+    for (std::int64_t k = follow_offset_[i]; k < follow_offset_[i + 1]; ++k) {
+      const Index j = follow_partner_[k];
+      u += follow_weight_[k] * (solid.position[j] - solid.reference[j]);
+      sum += follow_weight_[k];
+    }
+    points_.position[i] = initial_position_[i] + u / sum;
+  }
 }
 
 template <int D>
 void FluidSolidStep<D>::compute(const PointStore<D>& solid, std::size_t solid_count, long step) {
   if (empty()) return;
+  if (has_held_) follow_solid(solid, solid_count);
   const FluidFamily& fam = list_.update(points_.position);
   compute_bond_weights(points_.position, fam, influence_, omega_);
   build_wall_families(solid, solid_count);
@@ -326,6 +415,7 @@ void FluidSolidStep<D>::compute(const PointStore<D>& solid, std::size_t solid_co
   add_artificial_viscosity(points_, fam, omega_, material_, material_.horizon(dx_), fields_,
                            fields_.force);
   wall_forces(solid);
+  prescribe_inflow_forces();  // inflow points are not kicked (fluid_inflow.cpp)
 }
 
 template <int D>
@@ -340,7 +430,8 @@ void FluidSolidStep<D>::advance(const PointStore<D>& solid, double dt) {
   if (empty()) return;
   const long n = static_cast<long>(points_.size());
 #pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) points_.velocity[i] += (dt / points_.density[i]) * fields_.force[i];
+  for (long i = 0; i < n; ++i)
+    if (!(points_.flags[i] & kFluidHeld)) points_.velocity[i] += (dt / points_.density[i]) * fields_.force[i];
   // Continuity with the updated velocity (symplectic order, NOTES §3), families of y^n.
   const bool shift = material_.C_PST > 0;
   const bool gradient = shift || material_.density_diffusion > 0;
@@ -351,6 +442,7 @@ void FluidSolidStep<D>::advance(const PointStore<D>& solid, double dt) {
   add_density_diffusion(points_, fam, omega_, material_, ref_, dx_, fields_);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
+    if (points_.flags[i] & kFluidHeld) continue;  // held: density and position fixed
     points_.density[i] += dt * fields_.density_rate[i];
     points_.position[i] += dt * points_.velocity[i];
   }
@@ -380,6 +472,7 @@ void FluidSolidStep<D>::advance(const PointStore<D>& solid, double dt) {
     apply_shift(points_, fields_);
     for (const Index i : held) points_.flags[i] &= static_cast<std::uint8_t>(~kFluidNoShift);
   }
+  apply_inflow(dt);  // prescribed points and new slabs at the inlet (fluid_inflow.cpp)
 }
 
 template <int D>

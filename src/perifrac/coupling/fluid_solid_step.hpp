@@ -13,11 +13,13 @@
 #include <vector>
 
 #include "perifrac/app/case_spec.hpp"
+#include "perifrac/coupling/fluid_inflow.hpp"
 #include "perifrac/fluid/fluid_fields.hpp"
 #include "perifrac/fluid/fluid_influence.hpp"
 #include "perifrac/fluid/fluid_store.hpp"
 #include "perifrac/io/field_registry.hpp"
 #include "perifrac/model/point_store.hpp"
+#include "perifrac/neighbors/csr_transpose.hpp"
 #include "perifrac/neighbors/fluid_neighbors.hpp"
 
 namespace perifrac {
@@ -54,6 +56,10 @@ class FluidSolidStep {
   void check(long step, double time, double dt) const;
 
   FluidReport report(const PointStore<D>& solid) const;
+  // Inflow series columns and their values (fluid_inflow.hpp); empty without inflows.
+  std::vector<std::string> inflow_columns() const;
+  void inflow_values(std::vector<double>& row) const;
+  const FluidInflow<D>& inflow() const { return inflow_; }
   FieldRegistry output_fields() const;
   std::size_t bytes() const { return points_.bytes() + fields_.bytes() + list_.bytes(); }
 
@@ -64,6 +70,12 @@ class FluidSolidStep {
   void add_wall_shape(const PointStore<D>& solid);
   void add_wall_velocity_gradient(const PointStore<D>& solid, bool density_gradient = false);
   void wall_forces(const PointStore<D>& solid);
+  void follow_solid(const PointStore<D>& solid, std::size_t solid_count);
+  // End of advance(): prescribed points, released points, new slabs (fluid_inflow.cpp).
+  void apply_inflow(double dt);
+  // End of compute(): zero force on prescribed points, so that the kick leaves them at the
+  // inflow velocity and the continuity of the next advance() sees the piston's velocity.
+  void prescribe_inflow_forces();
 
   CaseSpec spec_;
   FluidMaterial material_;
@@ -85,11 +97,22 @@ class FluidSolidStep {
   std::vector<double> wall_omega_;   // omega(|Y|), raw
   std::vector<double> wall_weight_;  // omega (1 - damage) V_w: the weight in M, L and forces
   std::vector<Vec<D>> wall_pair_force_;  // force on the fluid point from this wall pair [N]
+  // The wall families per solid point [0, solid_count): bond k and fluid point i, ascending i.
+  CsrTranspose wall_t_;
+  std::vector<std::vector<Index>> wall_scratch_;  // per thread: partners found by its block
   // Per solid point (indexed like the solid store), valid where touched.
   std::vector<double> wall_p_, wall_rho_, wall_den_;
   std::vector<Vec<D>> wall_vbar_;
   std::vector<Vec<D>> reaction_;  // force density on solid points [N/m^3]
   std::size_t solid_count_ = 0;
+  FluidInflow<D> inflow_;
+  // Held points (kFluidHeld) follow the solid: omega-weighted solid neighbours within 2 delta
+  // of their initial position (reference configuration), CSR, built on the first compute().
+  bool has_held_ = false;
+  bool follow_built_ = false;
+  std::vector<std::int64_t> follow_offset_;
+  std::vector<Index> follow_partner_;
+  std::vector<double> follow_weight_;
 };
 
 }  // namespace perifrac

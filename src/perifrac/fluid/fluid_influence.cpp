@@ -47,11 +47,23 @@ void compute_bond_weights(const std::vector<Vec<D>>& positions, const FluidFamil
   const std::int64_t* offset = family.offset.data();
   const Index* partner = family.partner.data();
   double* out = omega.data();
+  static_assert(sizeof(Vec<D>) == D * sizeof(double));
+  const double* yc = reinterpret_cast<const double*>(y);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     const Vec<D> yi = y[i];
-    for (std::int64_t k = offset[i]; k < offset[i + 1]; ++k)
-      out[k] = influence.from_r2((y[partner[k]] - yi).squaredNorm());
+    // Vectorised across bonds (exp_nonpositive has no calls). |Y|^2 with explicit fma so
+    // that the vector body and the remainder round alike: omega_ij == omega_ji exactly.
+#pragma omp simd
+    for (std::int64_t k = offset[i]; k < offset[i + 1]; ++k) {
+      const Index j = partner[k];
+      double r2 = 0;
+      for (int d = 0; d < D; ++d) {
+        const double Y = yc[D * j + d] - yi[d];
+        r2 = std::fma(Y, Y, r2);
+      }
+      out[k] = influence.from_r2(r2);
+    }
   }
 }
 

@@ -16,6 +16,7 @@ enum FluidFlag : std::uint8_t {
   kFluidShapeFloored = 1u << 1,   // an eigenvalue of M was raised to the floor
   kFluidPrescribed = 1u << 2,     // velocity prescribed (e.g. injection): no shifting
   kFluidNoShift = 1u << 3,        // excluded from particle shifting
+  kFluidHeld = 1u << 4,           // held: position, zero velocity and density fixed (hold_pressure)
 };
 
 template <int D>

@@ -466,7 +466,8 @@ class Reader {
       ProbeSpec probe;
       probe.name = entry_name(m, "probe", i, names);
       static const std::vector<std::string> fields = {"displacement", "velocity", "damage",
-                                                      "pressure", "fluid_front"};
+                                                      "pressure", "fluid_front",
+                                                      "damage_front"};
       const Entry field = m.require("field");
       probe.field = fields[get_choice(ctx_, field, fields, "probe field")];
       const bool fluid_probe = probe.field == "pressure" || probe.field == "fluid_front";
@@ -478,25 +479,54 @@ class Reader {
         // point with at least `min_neighbours` fluid points within the horizon.
         if (auto e = m.get("point"))
           ctx_.fail(e->key, e->path, "a fluid_front probe takes no point (give axis)");
-        static const std::vector<std::string> axes3 = {"x", "y", "z"};
-        static const std::vector<std::string> axes2 = {"x", "y"};
-        probe.axis = static_cast<int>(
+        // "-y": the front is the smallest coordinate (a crack that grows downwards).
+        static const std::vector<std::string> axes3 = {"x", "y", "z", "-x", "-y", "-z"};
+        static const std::vector<std::string> axes2 = {"x", "y", "-x", "-y"};
+        const auto choice = static_cast<int>(
             get_choice(ctx_, m.require("axis"), dim_ == 3 ? axes3 : axes2, "axis"));
+        probe.axis = choice % dim_;
+        probe.reversed = choice >= dim_;
         if (auto e = m.get("min_neighbours")) {
           const long count = get_integer(ctx_, *e);
           if (count < 0)
             ctx_.fail(e->value, e->path, fmt::format("min_neighbours must be >= 0, got {}", count));
           probe.min_neighbours = count;
         }
+      } else if (probe.field == "damage_front") {
+        read_damage_front(m, probe);
       } else {
         probe.point = get_vector(ctx_, m.require("point"), dim_);
         for (const char* key : {"axis", "min_neighbours"})
           if (auto e = m.get(key))
             ctx_.fail(e->key, e->path, fmt::format("'{}' applies only to fluid_front probes", key));
       }
+      if (probe.field != "damage_front")
+        for (const char* key : {"direction", "threshold"})
+          if (auto e = m.get(key))
+            ctx_.fail(e->key, e->path, fmt::format("'{}' applies only to damage_front probes", key));
       probe.source = ctx_.ref(items[i].key, items[i].path);
       spec_.probes.push_back(std::move(probe));
     }
+  }
+
+  // damage_front: the length from `point` along `direction` to the furthest solid point
+  // (reference position) with damage >= threshold (the fracture length of KGD).
+  void read_damage_front(const MapView& m, ProbeSpec& probe) {
+    probe.point = get_vector(ctx_, m.require("point"), dim_);
+    const Entry dir = m.require("direction");
+    probe.direction = get_vector(ctx_, dir, dim_);
+    if (!(probe.direction.norm() > 0))
+      ctx_.fail(dir.value, dir.path, "damage_front direction must be nonzero");
+    probe.direction.normalize();
+    if (auto e = m.get("threshold")) {
+      probe.threshold = get_number(ctx_, *e);
+      if (!(probe.threshold > 0 && probe.threshold <= 1))
+        ctx_.fail(e->value, e->path,
+                  fmt::format("threshold must be in (0, 1] (a damage), got {}", probe.threshold));
+    }
+    for (const char* key : {"axis", "min_neighbours"})
+      if (auto e = m.get(key))
+        ctx_.fail(e->key, e->path, fmt::format("'{}' applies only to fluid_front probes", key));
   }
 
   void read_time() {

@@ -17,11 +17,24 @@ long non_negative_long(const CaseContext& ctx, const Entry& e) {
   return value;
 }
 
+// inflow: {region: REGION, velocity: [vx, vy(, vz)]} (docs/case-file.md, fluids).
+InflowSpec read_inflow(const CaseContext& ctx, const Entry& entry, RegionReader& regions,
+                       int dimension) {
+  const MapView m(ctx, entry);
+  InflowSpec in;
+  in.region = regions.read(m.require("region"));
+  const Entry v = m.require("velocity");
+  in.velocity = get_vector(ctx, v, dimension);
+  if (!(in.velocity.norm() > 0))
+    ctx.fail(v.value, v.path, "inflow velocity must be nonzero (it sets the injection direction)");
+  in.source = ctx.ref(entry.key, entry.path);
+  return in;
+}
+
 }  // namespace
 
 void read_fluids(const CaseContext& ctx, const MapView& root, RegionReader& regions,
                  int dimension, const std::vector<std::string>& body_names, CaseSpec& spec) {
-  (void)dimension;
   if (auto all = root.get("fluids")) {
     std::map<std::string, std::string> used;  // name -> path of its first use
     for (const std::string& b : body_names) used.emplace(b, "a body");
@@ -49,6 +62,13 @@ void read_fluids(const CaseContext& ctx, const MapView& root, RegionReader& regi
       if (auto e = m.get("background_pressure")) f.background_pressure = get_number(ctx, *e);
       if (auto e = m.get("viscosity")) f.viscosity = get_non_negative(ctx, *e);
       if (auto e = m.get("hydrostatic_initial")) f.hydrostatic_initial = get_bool(ctx, *e);
+      if (auto e = m.get("hold_pressure")) {
+        f.hold_pressure = get_non_negative(ctx, *e);
+        if (f.hydrostatic_initial)
+          ctx.fail(e->value, e->path,
+                   "hold_pressure and hydrostatic_initial exclude each other: a held fluid has "
+                   "one pressure everywhere");
+      }
       if (auto e = m.get("C_PST")) f.shifting = get_non_negative(ctx, *e);
       if (auto e = m.get("v_max")) f.v_max = get_non_negative(ctx, *e);
       if (f.shifting > 0 && !(f.v_max > 0)) {
@@ -61,6 +81,12 @@ void read_fluids(const CaseContext& ctx, const MapView& root, RegionReader& regi
       if (auto e = m.get("density_reinit_every")) f.density_reinit_every = non_negative_long(ctx, *e);
       if (auto e = m.get("surface_density_floor")) f.surface_density_floor = get_bool(ctx, *e);
       if (auto e = m.get("density_diffusion")) f.density_diffusion = get_non_negative(ctx, *e);
+      if (auto e = m.get("inflow")) {
+        f.inflow = read_inflow(ctx, *e, regions, dimension);
+        if (f.hold_pressure)
+          ctx.fail(e->key, e->path,
+                   "inflow and hold_pressure exclude each other: an injected fluid is not held");
+      }
       f.source = ctx.ref(items[i].key, items[i].path);
       spec.fluids.push_back(std::move(f));
     }
@@ -91,6 +117,10 @@ std::string fluids_yaml(const CaseSpec& spec) {
     put(fmt::format("    background_pressure: {}", num(f.background_pressure)));
     put(fmt::format("    viscosity: {}", num(f.viscosity)));
     put(fmt::format("    hydrostatic_initial: {}", f.hydrostatic_initial));
+    if (f.hold_pressure) put(fmt::format("    hold_pressure: {}", num(*f.hold_pressure)));
+    if (f.inflow)
+      put(fmt::format("    inflow: {{region: {}, velocity: {}}}", region_yaml(*f.inflow->region, dim),
+                      yaml_vector(f.inflow->velocity, dim)));
     put(fmt::format("    C_PST: {}", num(f.shifting)));
     put(fmt::format("    v_max: {}", num(f.v_max)));
     put(fmt::format("    C_l: {}", num(f.linear_viscosity)));

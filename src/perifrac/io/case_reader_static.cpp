@@ -129,10 +129,15 @@ void read_apertures(const CaseContext& ctx, const MapView& root, int dimension, 
 void check_static_case(const CaseContext& ctx, const MapView& root, const CaseSpec& spec) {
   if (spec.time.solver != SolverKind::static_relaxation) return;
   const Entry solver = *MapView(ctx, root.require("time")).get("solver");
-  if (auto e = root.get("fluids"); e && !spec.fluids.empty())
-    ctx.fail(solver.value, solver.path,
-             "solver: static does not (yet) support fluids: run the coupled case with the "
-             "dynamic solver");
+  // A fluid takes part in a static solve only when held at a pressure (hold_pressure): it
+  // then loads the solids through the coupling while they relax; a free fluid has no
+  // static state the relaxation could find.
+  for (const FluidSpec& f : spec.fluids)
+    if (!f.hold_pressure)
+      ctx.fail(solver.value, solver.path,
+               fmt::format("solver: static needs every fluid held at a pressure: fluid '{}' has "
+                           "no hold_pressure (run a free fluid with the dynamic solver)",
+                           f.name));
   if (auto all = root.get("boundary_conditions")) {
     for (const Entry& item : list_items(ctx, *all)) {
       const MapView bc(ctx, item);

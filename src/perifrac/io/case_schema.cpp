@@ -42,7 +42,7 @@ struct SchemaStore {
   SchemaNode probe, probes;
   SchemaNode symmetry_plane, symmetry_planes;
   SchemaNode time, output;
-  SchemaNode fluid, fluids, coupling;
+  SchemaNode inflow, fluid, fluids, coupling;
   SchemaNode root;
 
   SchemaStore() {
@@ -93,16 +93,19 @@ struct SchemaStore {
     symmetry_plane = map_of({{"axis", v}, {"position", v}, {"region", &region}});
     symmetry_planes = collection(SchemaNode::Kind::list, &symmetry_plane, "a list of symmetry planes");
 
-    probe = map_of({{"name", v}, {"point", v}, {"field", v}, {"axis", v}, {"min_neighbours", v}});
+    probe = map_of({{"name", v}, {"point", v}, {"field", v}, {"axis", v}, {"min_neighbours", v},
+                    {"direction", v}, {"threshold", v}});
     probes = collection(SchemaNode::Kind::list, &probe, "a list of probes");
     aperture = map_of({{"name", v}, {"face", v}, {"normal", v}, {"symmetric", v}, {"samples", v}});
     apertures = collection(SchemaNode::Kind::list, &aperture, "a list of aperture outputs");
 
+    inflow = map_of({{"region", &region}, {"velocity", v}});
     fluid = map_of({{"name", v}, {"region", &region}, {"rho0", v}, {"sound_speed", v},
                     {"tait_exponent", v}, {"background_pressure", v}, {"viscosity", v},
                     {"hydrostatic_initial", v}, {"C_PST", v}, {"v_max", v}, {"C_l", v},
                     {"C_q", v}, {"C_RF", v}, {"density_reinit_every", v},
-                    {"surface_density_floor", v}, {"density_diffusion", v}});
+                    {"surface_density_floor", v}, {"density_diffusion", v},
+                    {"hold_pressure", v}, {"inflow", &inflow}});
     fluids = collection(SchemaNode::Kind::list, &fluid, "a list of fluids");
     coupling = map_of({{"wall_model", v}, {"slip", v}});
 

@@ -162,10 +162,14 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
     put(out, "  - name: {}", yaml_string(p.name));
     put(out, "    field: {}", yaml_string(p.field));
     if (p.field == "fluid_front") {
-      put(out, "    axis: {}", std::string(1, "xyz"[p.axis]));
+      put(out, "    axis: {}{}", p.reversed ? "-" : "", "xyz"[p.axis]);
       put(out, "    min_neighbours: {}", p.min_neighbours);
     } else {
       put(out, "    point: {}", vec(p.point));
+    }
+    if (p.field == "damage_front") {
+      put(out, "    direction: {}", vec(p.direction));
+      put(out, "    threshold: {}", num(p.threshold));
     }
   }
 

@@ -57,19 +57,51 @@ double partial_volume_share<3>(const Vec<3>& xi, double horizon, double spacing)
   return volume / (samples * samples) / spacing;
 }
 
-bool bond_crosses_precrack(const Vec3& p, const Vec3& q, const PrecrackSpec& crack, int dimension) {
+// The share of a bond cut by a precrack (docs/models.md, "Precracks").
+//
+// A bond is cut when its end points lie strictly on opposite sides of the crack's line
+// (plane) and the crossing point lies on the crack. The crossing point is located by its
+// parameter along the crack (its coordinates in the edge frame in 3D), with a tolerance
+// (kCrackEndTolerance, relative to the crack's extent), and a bond through an end of the
+// crack (an edge in 3D) is cut by half (a quarter-like angle share at a corner):
+//
+// - Exactly through the end is common, not an accident: with a crack end on a cell face of
+//   the cell-centred lattice, the lattice is symmetric about the end, and with mirror images
+//   across the crack plane every bond from (l - a, y) to the image (l + a', -y') with
+//   a / y = a' / y' passes through (l, 0). A sign test there (the orientation of the end
+//   against the bond, as before) reads rounding noise: it cut 0-6 of the 10 such bonds of a
+//   point pair class depending on the spacing, and differently for a bond and its mirror
+//   partner (i to the image of k, k to the image of i: one bond of the whole body seen from
+//   its two ends), so the families were not symmetric. The Sneddon crack opened 5 % too
+//   much at dx = 0.025 m (docs/validation.md, "Crack under pressure").
+// - Half, rather than all or none: the bond stands for the pairs of points of its two cells;
+//   when the crack end is the bond's midpoint, the point reflection through the end swaps
+//   the two cells and maps the pairs whose segment crosses the crack onto those that pass
+//   beyond its end, so exactly half of them are cut (about half when the end is off the
+//   midpoint). Cutting all of them lengthens the crack by a fraction of a spacing, keeping
+//   all of them shortens it (measured: docs/validation.md).
+namespace {
+constexpr double kCrackEndTolerance = 1e-9;
+constexpr double kPi = 3.14159265358979323846;
+}
+
+double precrack_cut_share(const Vec3& p, const Vec3& q, const PrecrackSpec& crack, int dimension) {
+  constexpr double lo = -kCrackEndTolerance, hi = 1 + kCrackEndTolerance;
+  auto on_end = [](double t) { return std::abs(t) <= kCrackEndTolerance || std::abs(t - 1) <= kCrackEndTolerance; };
   if (dimension == 2) {
     const double o1 = orient(crack.a, crack.b, p);
     const double o2 = orient(crack.a, crack.b, q);
-    if (!(o1 * o2 < 0)) return false;  // both on one side (or one on the crack line)
-    const double o3 = orient(p, q, crack.a);
-    const double o4 = orient(p, q, crack.b);
-    return o3 * o4 <= 0;
+    if (!(o1 * o2 < 0)) return 0.0;  // both on one side (or one on the crack line)
+    const Vec3 hit = p + (q - p) * (o1 / (o1 - o2));
+    const Vec3 edge = crack.b - crack.a;
+    const double t = (hit - crack.a).dot(edge) / edge.squaredNorm();
+    if (t < lo || t > hi) return 0.0;
+    return on_end(t) ? 0.5 : 1.0;
   }
   const Vec3 normal = crack.edge1.cross(crack.edge2);
   const double sp = normal.dot(p - crack.a);
   const double sq = normal.dot(q - crack.a);
-  if (!(sp * sq < 0)) return false;
+  if (!(sp * sq < 0)) return 0.0;
   const Vec3 hit = p + (q - p) * (sp / (sp - sq));
   // Coordinates of the hit in the (edge1, edge2) frame.
   const Vec3 rel = hit - crack.a;
@@ -79,7 +111,21 @@ bool bond_crosses_precrack(const Vec3& p, const Vec3& q, const PrecrackSpec& cra
   const double det = e11 * e22 - e12 * e12;
   const double s = (r1 * e22 - r2 * e12) / det;
   const double t = (r2 * e11 - r1 * e12) / det;
-  return s >= 0 && s <= 1 && t >= 0 && t <= 1;
+  if (s < lo || s > hi || t < lo || t > hi) return 0.0;
+  const bool edge_s = on_end(s), edge_t = on_end(t);
+  if (edge_s && edge_t) {
+    // A corner: the share of the plane around it inside the parallelogram, angle / 2 pi
+    // (1/4 for a rectangle); the angle at corners (0,0), (1,1) or the other two.
+    const double cosine = e12 / std::sqrt(e11 * e22);
+    const double angle = std::acos(std::clamp(cosine, -1.0, 1.0));
+    const bool same = (std::abs(s) <= kCrackEndTolerance) == (std::abs(t) <= kCrackEndTolerance);
+    return (same ? angle : kPi - angle) / (2 * kPi);
+  }
+  return edge_s || edge_t ? 0.5 : 1.0;
+}
+
+bool bond_crosses_precrack(const Vec3& p, const Vec3& q, const PrecrackSpec& crack, int dimension) {
+  return precrack_cut_share(p, q, crack, dimension) > 0;
 }
 
 template <int D>
@@ -136,10 +182,14 @@ BondFamilies build_bonds(PointStore<D>& points, const std::vector<MaterialLaw>& 
     grid.for_each_within(xi_pos, search, [&](Index j) {
       if (j == i || points.body[j] != points.body[i] || (points.flags[j] & kRigid)) return;
       const Vec<D> xi = points.reference[j] - xi_pos;
-      for (const auto& crack : precracks)
-        if (bond_crosses_precrack(to3(xi_pos), to3(points.reference[j]), crack, D)) return;
+      // The bond's share left by the precracks: 1, or 1/2 through a crack's end.
+      double keep = 1.0;
+      for (const auto& crack : precracks) {
+        keep *= 1.0 - precrack_cut_share(to3(xi_pos), to3(points.reference[j]), crack, D);
+        if (keep <= 0) return;
+      }
       const double r = xi.norm();
-      const double share = share_of(xi);
+      const double share = share_of(xi) * keep;
       if (share <= 0) return;
       partners[i].push_back(j);
       weights[i].push_back(static_cast<float>(law.influence(r) * share));

@@ -9,14 +9,20 @@
 namespace perifrac {
 
 // Families: every other point of the same body with |xi| <= horizon, minus bonds
-// that cross a precrack. Rigid points get no bonds. Weights are omega * beta.
+// that cross a precrack (a bond through a crack end is kept at half weight,
+// precrack_cut_share). Rigid points get no bonds. Weights are omega * beta * (1 - cut share).
 // Also fills points.weighted_volume (m = sum omega beta |xi|^2 V').
 template <int D>
 BondFamilies build_bonds(PointStore<D>& points, const std::vector<MaterialLaw>& laws,
                          const std::vector<PrecrackSpec>& precracks,
                          const BondBuildOptions& options);
 
-// True if the segment p-q crosses the precrack (segment in 2D, parallelogram in 3D).
+// The share of the bond p-q cut by the precrack (segment in 2D, parallelogram in 3D):
+// 0 (it does not cross), 1 (it crosses inside), 1/2 through an end (an edge in 3D), the
+// corner's angle / 2 pi through a corner. build_bonds weights a bond by 1 - share.
+double precrack_cut_share(const Vec3& p, const Vec3& q, const PrecrackSpec& crack, int dimension);
+
+// True if the segment p-q crosses the closed precrack (precrack_cut_share > 0).
 bool bond_crosses_precrack(const Vec3& p, const Vec3& q, const PrecrackSpec& crack, int dimension);
 
 }  // namespace perifrac

@@ -74,9 +74,12 @@ void FluidVerletList<D>::filter(const std::vector<Vec<D>>& positions) {
   for (long i = 0; i < n; ++i) {
     std::int64_t k = coff[i];
     const Vec<D> yi = y[i];
+    // Branch-free: about a quarter of the candidates fail the test, in no predictable
+    // pattern, so a branch here mispredicts often. k <= c, so the store stays in the row.
     for (std::int64_t c = coff[i]; c < coff[i + 1]; ++c) {
       const Index j = cpart[c];
-      if ((y[j] - yi).squaredNorm() <= h2) out[k++] = j;
+      out[k] = j;
+      k += (y[j] - yi).squaredNorm() <= h2;
     }
     count[i + 1] = k - coff[i];
   }

@@ -1,0 +1,227 @@
+#include "perifrac/coupling/fluid_inflow.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "perifrac/core/error.hpp"
+#include "perifrac/coupling/fluid_solid_step.hpp"
+
+namespace perifrac {
+
+namespace {
+
+// The shortest lattice translation along `n` (the lattice of CaseSpec: spacing, 2D
+// rotation): a slab of that thickness repeats exactly, so copies of it continue the
+// buffer's lattice without gaps or overlaps. 0 if no translation within 8 spacings is
+// parallel to n (a direction off the lattice).
+template <int D>
+double lattice_period(const CaseSpec& spec, const Vec<D>& n) {
+  Mat<D> basis = spec.spacing * Mat<D>::Identity();  // columns: lattice vectors
+  if constexpr (D == 2) {
+    const double a = spec.lattice_angle_deg * std::numbers::pi / 180.0;
+    basis << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+    basis *= spec.spacing;
+  }
+  double best = 0;
+  const int r = 8;
+  Vec<D> c = Vec<D>::Constant(-r);
+  for (;;) {
+    const Vec<D> t = basis * c;
+    const double along = t.dot(n);
+    if (along > 1e-9 * spec.spacing && (t - along * n).norm() < 1e-6 * spec.spacing &&
+        (best == 0 || along < best))
+      best = along;
+    int d = 0;
+    while (d < D && c[d] == r) c[d++] = -r;
+    if (d == D) break;
+    c[d] += 1;
+  }
+  return best;
+}
+
+}  // namespace
+
+template <int D>
+void FluidInflow<D>::setup(const CaseSpec& spec, FluidPoints<D>& points,
+                           const std::vector<int>& fluid_of_point, double cell_volume) {
+  cell_volume_ = cell_volume;
+  owner_.assign(points.size(), -1);
+  for (std::size_t f = 0; f < spec.fluids.size(); ++f) {
+    if (!spec.fluids[f].inflow) continue;
+    const InflowSpec& in = *spec.fluids[f].inflow;
+    auto fail = [&](const std::string& what) {
+      throw InputError(spec.file, in.source.line, in.source.column, in.source.key, what);
+    };
+    Inlet inlet;
+    inlet.name = spec.fluids[f].name;
+    inlet.fluid = static_cast<int>(f);
+    inlet.region = in.region;
+    inlet.velocity = from3<D>(in.velocity);
+    inlet.speed = inlet.velocity.norm();
+    inlet.direction = inlet.velocity / inlet.speed;
+    inlet.period = lattice_period<D>(spec, inlet.direction);
+    if (inlet.period <= 0)
+      fail("inflow velocity is not along a lattice direction (new rows could not continue the "
+           "fluid's lattice): give it along a lattice axis or diagonal");
+    const int k = static_cast<int>(inlets_.size());
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    std::vector<Index> mine;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (fluid_of_point[i] == static_cast<int>(f) && in.region->contains(to3<D>(points.position[i]), D)) {
+        mine.push_back(static_cast<Index>(i));
+        const double s = inlet.direction.dot(points.position[i]);
+        lo = std::min(lo, s);
+        hi = std::max(hi, s);
+      }
+    if (mine.empty())
+      fail(fmt::format("inflow region of fluid '{}' holds none of its points (put it inside the "
+                       "fluid's region, at the upstream end of the tube)", inlet.name));
+    if (hi - lo + inlet.period < spec.horizon() * (1 - 1e-9))
+      fail(fmt::format("inflow buffer of fluid '{}' is {:.4g} m thick along the velocity, less than "
+                       "the horizon {:.4g} m: the first free point downstream would see a truncated "
+                       "buffer", inlet.name, hi - lo + inlet.period, spec.horizon()));
+    for (const Index i : mine) {
+      owner_[i] = k;
+      points.flags[i] |= kFluidPrescribed;
+      points.velocity[i] = inlet.velocity;
+      if (inlet.direction.dot(points.position[i]) < lo + inlet.period * (1 - 1e-9))
+        inlet.slab.push_back(points.position[i]);
+    }
+    inlet.area = static_cast<double>(inlet.slab.size()) * cell_volume / inlet.period;
+    inlets_.push_back(std::move(inlet));
+  }
+}
+
+template <int D>
+std::size_t FluidInflow<D>::apply(FluidPoints<D>& points, std::vector<int>& fluid_of_point,
+                                  double dt) {
+  const std::size_t before = points.size();
+  owner_.resize(before, -1);
+  // The drift used the kicked velocity v; a prescribed point moves with v_in instead.
+  for (std::size_t i = 0; i < before; ++i)
+    if (owner_[i] >= 0) {
+      const Vec<D>& v_in = inlets_[owner_[i]].velocity;
+      points.position[i] += dt * (v_in - points.velocity[i]);
+      points.velocity[i] = v_in;
+    }
+  for (std::size_t k = 0; k < inlets_.size(); ++k) {
+    Inlet& inlet = inlets_[k];
+    inlet.travelled += inlet.speed * dt;
+    // Which points are prescribed now (released downstream, or caught by backflow).
+    double exit_s = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < before; ++i) {
+      if (fluid_of_point[i] != inlet.fluid) continue;
+      const bool inside = inlet.region->contains(to3<D>(points.position[i]), D);
+      if (inside) {
+        owner_[i] = static_cast<int>(k);
+        points.flags[i] |= kFluidPrescribed;
+        points.velocity[i] = inlet.velocity;
+        exit_s = std::max(exit_s, inlet.direction.dot(points.position[i]));
+      } else if (owner_[i] == static_cast<int>(k)) {
+        owner_[i] = -1;
+        points.flags[i] &= static_cast<std::uint8_t>(~kFluidPrescribed);
+      }
+    }
+    // New points take the density of the buffer's downstream slab, which the continuity
+    // has brought to the tube's state; so they enter at the tube's pressure rather than
+    // at rho0 (at c0 = 1500 m/s and 10 MPa the difference is 0.4 %, more at a lower c0).
+    double rho_sum = 0;
+    long rho_count = 0;
+    for (std::size_t i = 0; i < before; ++i)
+      if (owner_[i] == static_cast<int>(k) &&
+          inlet.direction.dot(points.position[i]) > exit_s - inlet.period * (1 - 1e-9)) {
+        rho_sum += points.density[i];
+        ++rho_count;
+      }
+    const double rho_new = rho_count > 0 ? rho_sum / static_cast<double>(rho_count) : 0.0;
+    while (rho_count > 0 && inlet.travelled >= static_cast<double>(inlet.slabs_created + 1) * inlet.period) {
+      ++inlet.slabs_created;
+      const double offset = inlet.travelled - static_cast<double>(inlet.slabs_created) * inlet.period;
+      for (const Vec<D>& y0 : inlet.slab) {
+        const std::size_t i = points.size();
+        points.resize(i + 1);
+        points.global_id[i] = points.global_id[i - 1] + 1;  // fluid ids are consecutive
+        points.flags[i] = kFluidPrescribed;
+        points.position[i] = y0 + offset * inlet.direction;
+        points.velocity[i] = inlet.velocity;
+        points.density[i] = rho_new;
+        points.mass[i] = rho_new * cell_volume_;
+        points.volume[i] = cell_volume_;
+        fluid_of_point.push_back(inlet.fluid);
+        owner_.push_back(static_cast<int>(k));
+        ++inlet.points_created;
+      }
+    }
+  }
+  return points.size() - before;
+}
+
+template <int D>
+std::vector<std::string> FluidInflow<D>::columns() const {
+  std::vector<std::string> out;
+  for (const Inlet& inlet : inlets_)
+    for (const char* c : {"inflow_volume", "inflow_rate", "inflow_points", "volume"})
+      out.push_back(inlet.name + "_" + c);
+  return out;
+}
+
+template <int D>
+void FluidInflow<D>::values(const FluidPoints<D>& points, const std::vector<int>& fluid_of_point,
+                            std::vector<double>& row) const {
+  for (const Inlet& inlet : inlets_) {
+    const double area = inlet.area;
+    double volume = 0;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (fluid_of_point[i] == inlet.fluid) volume += points.volume[i];
+    row.insert(row.end(), {inlet.travelled * area, inlet.speed * area,
+                           static_cast<double>(inlet.points_created), volume});
+  }
+}
+
+// FluidSolidStep's inflow hooks live here to keep fluid_solid_step.cpp to the coupling.
+template <int D>
+void FluidSolidStep<D>::apply_inflow(double dt) {
+  if (inflow_.empty() || inflow_.apply(points_, fluid_of_point_, dt) == 0) return;
+  for (std::size_t i = initial_position_.size(); i < points_.size(); ++i)
+    initial_position_.push_back(points_.position[i]);
+  fields_.resize(points_.size());
+  list_.invalidate();  // the candidate lists do not know the new points
+}
+
+// A prescribed point's velocity is the inflow's: the force the fluid puts on it must not
+// kick it, or the continuity (computed with the kicked velocity, before apply_inflow puts
+// it back) would see a piston that recoils from the fluid it pushes; the tube then failed
+// to compress (0.06 % density rise where the piston had swept 1.8 % of the volume).
+template <int D>
+void FluidSolidStep<D>::prescribe_inflow_forces() {
+  if (inflow_.empty()) return;
+  for (std::size_t i = 0; i < points_.size(); ++i)
+    if (points_.flags[i] & kFluidPrescribed) fields_.force[i] = Vec<D>::Zero();
+}
+
+template <int D>
+std::vector<std::string> FluidSolidStep<D>::inflow_columns() const {
+  return inflow_.columns();
+}
+
+template <int D>
+void FluidSolidStep<D>::inflow_values(std::vector<double>& row) const {
+  inflow_.values(points_, fluid_of_point_, row);
+}
+
+template class FluidInflow<2>;
+template class FluidInflow<3>;
+template void FluidSolidStep<2>::apply_inflow(double);
+template void FluidSolidStep<2>::prescribe_inflow_forces();
+template void FluidSolidStep<3>::prescribe_inflow_forces();
+template void FluidSolidStep<3>::apply_inflow(double);
+template std::vector<std::string> FluidSolidStep<2>::inflow_columns() const;
+template std::vector<std::string> FluidSolidStep<3>::inflow_columns() const;
+template void FluidSolidStep<2>::inflow_values(std::vector<double>&) const;
+template void FluidSolidStep<3>::inflow_values(std::vector<double>&) const;
+
+}  // namespace perifrac

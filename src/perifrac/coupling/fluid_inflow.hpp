@@ -1,0 +1,64 @@
+#pragma once
+// Inflow boundaries of the fluid (docs/coupling.md, "Inflow"): injection through a tube
+// that lasts as long as the run. The fluid points inside an inflow region (the buffer)
+// are prescribed: they move at exactly the inflow velocity (flag kFluidPrescribed, so no
+// shifting), whatever force the fluid puts on them, and so push the fluid downstream as
+// a piston would. Each time the buffer has advanced by one lattice period P along the
+// velocity, a copy of its upstream slab (thickness P) is created behind it, so the buffer
+// never runs dry. A point that leaves the region downstream is released (a free fluid
+// point from then on). The injected volume is s A, s the distance travelled and A the
+// buffer's cross-section (points in one slab x cell volume / P).
+#include <string>
+#include <vector>
+
+#include "perifrac/app/case_spec.hpp"
+#include "perifrac/fluid/fluid_store.hpp"
+
+namespace perifrac {
+
+template <int D>
+class FluidInflow {
+ public:
+  struct Inlet {
+    std::string name;    // the fluid's name (series columns)
+    int fluid = 0;       // index into CaseSpec::fluids
+    RegionPtr region;
+    Vec<D> velocity = Vec<D>::Zero();
+    Vec<D> direction = Vec<D>::Zero();  // unit vector along the velocity
+    double speed = 0;
+    double period = 0;                  // P: lattice period along the direction [m]
+    std::vector<Vec<D>> slab;           // the initial upstream slab (template of new points)
+    double travelled = 0;               // s [m]
+    long slabs_created = 0;
+    long points_created = 0;
+    double area = 0;                    // A = slab points x cell volume / P [m^2] (2D: x thickness)
+  };
+
+  // Prescribes the points of each fluid with an inflow that lie in its region and takes
+  // the buffer's upstream slab as the template. Throws InputError (pointing at the inflow)
+  // if the region holds no point of its fluid, is thinner than the horizon along the
+  // velocity (the first free point would lack a full family of buffer points), or the
+  // velocity is not along a lattice direction (no period P to repeat the slab by).
+  void setup(const CaseSpec& spec, FluidPoints<D>& points, const std::vector<int>& fluid_of_point,
+             double cell_volume);
+  bool empty() const { return inlets_.empty(); }
+  // After the drift of a step of dt (velocities kicked by the fluid force, positions
+  // drifted with them): puts the prescribed points where the inflow velocity takes them,
+  // updates which points are prescribed, and appends the new slabs (fluid_of_point is
+  // extended). Returns the number of points appended.
+  std::size_t apply(FluidPoints<D>& points, std::vector<int>& fluid_of_point, double dt);
+
+  // Series columns per inlet: NAME_inflow_volume [m^3], NAME_inflow_rate [m^3/s],
+  // NAME_inflow_points (created so far), NAME_volume (sum V of the fluid's points).
+  std::vector<std::string> columns() const;
+  void values(const FluidPoints<D>& points, const std::vector<int>& fluid_of_point,
+              std::vector<double>& row) const;
+  const std::vector<Inlet>& inlets() const { return inlets_; }
+
+ private:
+  std::vector<Inlet> inlets_;
+  std::vector<int> owner_;  // per fluid point: the inlet that prescribes it, -1 none
+  double cell_volume_ = 0;
+};
+
+}  // namespace perifrac

@@ -1,0 +1,157 @@
+// The inflow boundary (src/perifrac/coupling/fluid_inflow): points are created at the
+// injected rate, prescribed points move at exactly the inflow velocity, points leave the
+// buffer and go free, a rotated lattice repeats its slab by the right period, and the
+// damage_front probe.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "perifrac/app/front_probes.hpp"
+#include "perifrac/app/simulation.hpp"
+#include "perifrac/core/error.hpp"
+#include "perifrac/io/case_reader.hpp"
+
+namespace perifrac {
+namespace {
+
+// A tube 4 dx wide (rigid walls 3 dx thick), 20 dx of water, inflow at the top 4 rows
+// pushing down at 1 m/s; the bottom is open, so the water runs out freely.
+std::string tube_case(double angle_deg, long steps) {
+  return R"(dimension: 2
+discretization: {spacing: 0.01, lattice_angle: )" + std::to_string(angle_deg) + R"(}
+materials: {m: {density: 1000, youngs_modulus: 1e6, poisson_ratio: 0.25}}
+bodies:
+  - {name: left, material: m, rigid: true, region: {box: {min: [-0.03, -0.1], max: [0, 0.2]}}}
+  - {name: right, material: m, rigid: true, region: {box: {min: [0.04, -0.1], max: [0.07, 0.2]}}}
+fluids:
+  - name: water
+    region: {box: {min: [0, 0], max: [0.04, 0.2]}}
+    rho0: 1000
+    sound_speed: 30
+    C_l: 0.3
+    surface_density_floor: true
+    density_diffusion: 0.1
+    inflow: {region: {box: {min: [0, 0.16], max: [0.04, 0.25]}}, velocity: [0, -1]}
+time: {dt: 5e-5, steps: )" + std::to_string(steps) + "}\n";
+}
+
+TEST(FluidInflow, CreatesPointsAtTheInjectedRate) {
+  const CaseSpec spec = read_case_text(tube_case(0, 1000), "tube.yaml");
+  Simulation<2> sim(spec);
+  sim.initialise();
+  const auto& fp = sim.fluid()->points();
+  const std::size_t n0 = fp.size();
+  ASSERT_EQ(n0, 80u);
+  const auto& inlet = sim.fluid()->inflow().inlets().at(0);
+  EXPECT_EQ(inlet.slab.size(), 4u);
+  EXPECT_NEAR(inlet.period, 0.01, 1e-12);
+  const double dx = 0.01, width = 0.04, v = 1.0, cell = dx * dx;
+  for (long s = 0; s < sim.total_steps(); ++s) {
+    sim.step();
+    const double t = sim.time();
+    const double created = static_cast<double>(fp.size() - n0) * cell;
+    // Within one row of points of v W t, and never ahead of it.
+    ASSERT_LE(created, v * width * t + 1e-12) << "step " << s;
+    ASSERT_GT(created, v * width * t - width * dx - 1e-12) << "step " << s;
+  }
+  EXPECT_EQ(fp.size() - n0, 4u * 5u);  // 0.05 m of travel = 5 rows of 4
+  std::vector<double> row;
+  sim.fluid()->inflow_values(row);
+  ASSERT_EQ(row.size(), 4u);
+  EXPECT_NEAR(row[0], v * width * sim.time(), 1e-12);  // injected volume
+  EXPECT_NEAR(row[1], v * width, 1e-12);               // rate
+  EXPECT_EQ(row[2], 20.0);
+  std::set<std::int64_t> ids(fp.global_id.begin(), fp.global_id.end());
+  EXPECT_EQ(ids.size(), fp.size());
+  EXPECT_GE(*ids.begin(), static_cast<std::int64_t>(sim.real_points()));
+}
+
+TEST(FluidInflow, PrescribedPointsMoveAtTheInflowVelocity) {
+  const CaseSpec spec = read_case_text(tube_case(0, 400), "tube.yaml");
+  Simulation<2> sim(spec);
+  sim.initialise();
+  const auto& fp = sim.fluid()->points();
+  long released = 0;
+  for (long s = 0; s < sim.total_steps(); ++s) {
+    std::vector<Vec<2>> before(fp.position.begin(), fp.position.end());
+    std::vector<std::uint8_t> flags(fp.flags.begin(), fp.flags.end());
+    sim.step();
+    for (std::size_t i = 0; i < before.size(); ++i) {
+      if (!(flags[i] & kFluidPrescribed)) continue;
+      // A point prescribed over the step moved by exactly v dt, whatever the fluid force.
+      ASSERT_NEAR(fp.position[i][0], before[i][0], 1e-15) << i;
+      ASSERT_NEAR(fp.position[i][1], before[i][1] - 1.0 * sim.dt(), 1e-15) << i;
+      const bool inside = fp.position[i][1] >= 0.16;
+      ASSERT_EQ(static_cast<bool>(fp.flags[i] & kFluidPrescribed), inside) << i;
+      if (inside) {
+        ASSERT_DOUBLE_EQ(fp.velocity[i][1], -1.0);
+        ASSERT_DOUBLE_EQ(fp.velocity[i][0], 0.0);
+      } else {
+        ++released;
+      }
+    }
+  }
+  EXPECT_EQ(released, 8);  // 0.02 m of travel: two rows of 4 left the buffer
+  // The free water below is pushed down the tube: its momentum points down.
+  double py = 0;
+  for (std::size_t i = 0; i < fp.size(); ++i)
+    if (!(fp.flags[i] & kFluidPrescribed)) py += fp.mass[i] * fp.velocity[i][1];
+  EXPECT_LT(py, 0.0);
+}
+
+TEST(FluidInflow, RotatedLatticeRepeatsByItsPeriod) {
+  const CaseSpec spec = read_case_text(tube_case(45, 400), "tube.yaml");
+  Simulation<2> sim(spec);
+  sim.initialise();
+  const auto& inlet = sim.fluid()->inflow().inlets().at(0);
+  EXPECT_NEAR(inlet.period, 0.01 * std::sqrt(2.0), 1e-12);
+  const std::size_t n0 = sim.fluid()->points().size();
+  for (long s = 0; s < sim.total_steps(); ++s) sim.step();
+  // 0.02 m of travel, one slab per sqrt(2) dx: one slab.
+  EXPECT_EQ(sim.fluid()->points().size() - n0, inlet.slab.size());
+  EXPECT_NEAR(inlet.area, 0.04, 0.01);  // about the tube's width (lattice-dependent)
+}
+
+// tests/bad_input_setup: cases the reader accepts but the run rejects when it fills the
+// lattice (the inflow needs the fluid's points): InputError at the line and key of the
+// first line's "# expect: LINE KEY" (the command maps it to exit code 2).
+TEST(FluidInflow, SetupErrorsNameTheInflow) {
+  namespace fs = std::filesystem;
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(PERIFRAC_SOURCE_DIR) / "tests/bad_input_setup")) {
+    std::ifstream in(entry.path());
+    std::string first, tag, key;
+    int line = 0;
+    std::getline(in, first);
+    std::istringstream(first) >> tag >> tag >> line >> key;
+    const CaseSpec spec = read_case(entry.path().string());
+    try {
+      Simulation<2> sim(spec);
+      ADD_FAILURE() << entry.path() << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), line) << e.what();
+      EXPECT_EQ(e.key(), key) << e.what();
+    }
+    ++files;
+  }
+  EXPECT_EQ(files, 3);
+}
+
+TEST(DamageFront, FurthestDamagedPointAlongTheDirection) {
+  PointStore<2> p;
+  p.resize(4);
+  for (int i = 0; i < 4; ++i) p.reference[i] = Vec<2>(0.1, 0.15 - 0.01 * i);
+  p.damage = {0.5, 0.39, 0.4, 0.1};
+  const Vec<2> down(0, -1);
+  EXPECT_NEAR(probe_damage_front(p, 4, Vec<2>(0.1, 0.15), down, 0.4), 0.02, 1e-12);
+  EXPECT_NEAR(probe_damage_front(p, 2, Vec<2>(0.1, 0.15), down, 0.4), 0.0, 1e-12);
+  EXPECT_EQ(probe_damage_front(p, 4, Vec<2>(0.1, 0.15), down, 0.6), 0.0);
+}
+
+}  // namespace
+}  // namespace perifrac

@@ -1,0 +1,119 @@
+"""Plots of the KGD check: pressure and length against time with the analytic curves
+(paper Fig. 15), damage and fluid snapshots (Fig. 13) and the opening profile."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+TOP, CENTRE, SIGMA, NOTCH = 0.15, 0.1, 1e6, 0.01
+
+
+def read_vtu(path: Path):
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+
+    r = vtk.vtkXMLUnstructuredGridReader()
+    r.SetFileName(str(path))
+    r.Update()
+    o = r.GetOutput()
+    xyz = vtk_to_numpy(o.GetPoints().GetData())
+    fields = {o.GetPointData().GetArrayName(k): vtk_to_numpy(o.GetPointData().GetArray(k))
+              for k in range(o.GetPointData().GetNumberOfArrays())}
+    return xyz, fields
+
+
+def frames(out: Path, stem: str):
+    solid = sorted((out / "frames").glob(f"{stem}_[0-9]*.vtu"))
+    return [(f, out / "frames" / f.name.replace(f"{stem}_", f"{stem}_fluid_")) for f in solid]
+
+
+def opening(xyz, fields, dx):
+    """w(y) = mean u_x right of the crack - mean u_x left of it, per row of width dx, from
+    the points within 1.5 dx of the centre line (reference positions)."""
+    u = fields["displacement"]
+    ref = xyz - u
+    # Points with (almost) every bond broken are loose fragments, not crack faces.
+    near = (np.abs(ref[:, 0] - CENTRE) < 1.5 * dx) & (fields["damage"] < 0.95)
+    bins = np.arange(0, TOP + dx, dx)
+    ys, ws = [], []
+    for lo, hi in zip(bins[:-1], bins[1:]):
+        row = near & (ref[:, 1] >= lo) & (ref[:, 1] < hi) & (ref[:, 1] < TOP - NOTCH)
+        right, left = row & (ref[:, 0] > CENTRE), row & (ref[:, 0] < CENTRE)
+        if right.any() and left.any():
+            ys.append(0.5 * (lo + hi))
+            ws.append(np.median(u[right, 0]) - np.median(u[left, 0]))
+    return np.array(ys), np.array(ws)
+
+
+def plot_all(res: dict, out: Path, kgd) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    s, name = res["series"], res["name"]
+    t = s["time"]
+    ta = np.linspace(t[1], t[-1], 400)
+    w = res["window"]
+    fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
+    for q, style, label in ((2 * res["rate"], "k-", "KGD, q = 2 x rate (consistent)"),
+                            (res["rate"], "k--", "KGD, q = rate (paper's reading)")):
+        l_a, p_a, _ = kgd(ta, q, res["e_prime"], res["k_prime"])
+        ax[0].plot(ta * 1e3, (p_a + SIGMA) / 1e6, style, lw=1, label=label + " + 1 MPa")
+        ax[1].plot(ta * 1e3, l_a * 1e3, style, lw=1, label=label)
+    ax[0].plot(t * 1e3, s["injection_pressure"] / 1e6, "C0", lw=1.2, label="perifrac: injection pressure")
+    ax[1].plot(t * 1e3, np.maximum(NOTCH, s["crack_length"]) * 1e3, "C0", lw=1.2,
+               label="perifrac: damage >= 0.4 front")
+    ax[1].plot(t * 1e3, (TOP - s["fluid_front_y"]) * 1e3, "C1", lw=1, label="perifrac: fluid front")
+    for a in ax:
+        a.axvspan(t[w][0] * 1e3, t[w][-1] * 1e3, color="0.9", label="metric window")
+        a.set_xlabel("t [ms]")
+        a.grid(alpha=0.3)
+        a.legend(fontsize=7)
+    ax[0].set_ylabel("pressure [MPa]")
+    ax[0].set_ylim(0, max(2 * s["injection_pressure"].max() / 1e6, 5))
+    ax[1].set_ylabel("fracture length from the top [mm]")
+    ax[1].set_ylim(0, 160)
+    fig.suptitle(f"KGD ({name}): injection pressure and fracture length (cf. paper Fig. 15)")
+    fig.tight_layout()
+    fig.savefig(out / f"{name}_history.png", dpi=110)
+    plt.close(fig)
+
+    pairs = frames(res["out"], name)
+    dx = float(res["case"]["discretization"]["spacing"])
+    if not pairs:
+        return
+    pick = [pairs[len(pairs) // 3], pairs[(2 * len(pairs)) // 3], pairs[-1]]
+    fig, ax = plt.subplots(1, 3, figsize=(15, 5))
+    for a, (sf, ff) in zip(ax, pick):
+        xyz, fields = read_vtu(sf)
+        sc = a.scatter(xyz[:, 0] * 1e3, xyz[:, 1] * 1e3, c=fields["damage"], s=2, cmap="viridis",
+                       vmin=0, vmax=1)
+        if ff.exists():
+            fx, ffld = read_vtu(ff)
+            a.scatter(fx[:, 0] * 1e3, fx[:, 1] * 1e3, c=ffld["pressure"] / 1e6, s=6, cmap="Reds",
+                      edgecolors="none")
+        a.set_xlim(60, 140)
+        a.set_ylim(0, 180)
+        a.set_aspect("equal")
+        a.set_title(sf.stem)
+        a.set_xlabel("x [mm]")
+    ax[0].set_ylabel("y [mm]")
+    fig.colorbar(sc, ax=ax, label="damage (solid); fluid points in red (darker: higher p)")
+    fig.suptitle(f"KGD ({name}): damage and fluid (cf. paper Fig. 13)")
+    fig.savefig(out / f"{name}_snapshots.png", dpi=110)
+    plt.close(fig)
+
+    fig, a = plt.subplots(figsize=(7, 4.5))
+    for sf, _ in pick:
+        xyz, fields = read_vtu(sf)
+        ys, ws = opening(xyz, fields, dx)
+        a.plot((TOP - ys) * 1e3, ws * 1e3, label=sf.stem)
+    a.set_xlabel("depth below the top [mm]")
+    a.set_ylabel("opening w [mm]")
+    a.grid(alpha=0.3)
+    a.legend(fontsize=8)
+    a.set_title(f"KGD ({name}): opening below the notch")
+    fig.tight_layout()
+    fig.savefig(out / f"{name}_opening.png", dpi=110)
+    plt.close(fig)
