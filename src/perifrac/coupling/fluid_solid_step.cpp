@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "perifrac/core/error.hpp"
+#include "perifrac/core/resize_with_slack.hpp"
 #include "perifrac/fluid/equation_of_state.hpp"
 #include "perifrac/fluid/fluid_diffusion.hpp"
 #include "perifrac/fluid/fluid_filters.hpp"
@@ -66,7 +67,8 @@ template <int D>
 FluidSolidStep<D>::FluidSolidStep(const CaseSpec& spec, std::int64_t id_offset)
     : spec_(spec),
       dx_(spec.spacing),
-      list_(spec.horizon() * (1.0 + 1e-9), 0.3 * spec.spacing) {
+      list_(spec.horizon() * (1.0 + 1e-9), 0.3 * spec.spacing),
+      walls_(spec.horizon() * (1.0 + 1e-9), 0.3 * spec.spacing) {
   if (spec.fluids.empty()) return;
   for (std::size_t k = 1; k < spec.fluids.size(); ++k)
     if (!same_material(spec.fluids[0], spec.fluids[k])) {
@@ -82,6 +84,8 @@ FluidSolidStep<D>::FluidSolidStep(const CaseSpec& spec, std::int64_t id_offset)
   const double cell_volume = D == 3 ? std::pow(dx_, 3) : dx_ * dx_ * spec.thickness;
   ref_ = fluid_reference<D>(material_, dx_, cell_volume);
   influence_ = make_fluid_influence(material_, dx_);
+  list_ = FluidVerletList<D>(spec.horizon() * (1.0 + 1e-9), 0.3 * dx_, influence_.inv_width2);
+  walls_ = WallVerletList<D>(influence_.horizon, 0.3 * dx_, influence_.inv_width2);
 
   LatticeSpec lattice;
   lattice.dimension = D;
@@ -144,52 +148,26 @@ double FluidSolidStep<D>::time_step() const {
 template <int D>
 void FluidSolidStep<D>::build_wall_families(const PointStore<D>& solid, std::size_t solid_count) {
   solid_count_ = solid_count;
+  const FluidFamily& walls = walls_.update(points_.position, solid.position, solid_count);
   const long n = static_cast<long>(points_.size());
-  const double radius = influence_.horizon;
-  const CellGrid<D> grid(solid.position, radius);
-  // One search per fluid point, in parallel: each thread appends the partners of its own
-  // block of fluid points (contiguous, in order) to its own buffer, and the buffers are
-  // concatenated in thread order: the CSR of a serial build, whatever the thread count.
-  wall_offset_.assign(points_.size() + 1, 0);
-  std::int64_t* offset = wall_offset_.data();
-  const int most = omp_get_max_threads();
-  if (wall_scratch_.size() < static_cast<std::size_t>(most)) wall_scratch_.resize(most);
-#pragma omp parallel num_threads(most)
-  {
-    const long threads = omp_get_num_threads(), t = omp_get_thread_num();
-    const long lo = n * t / threads, hi = n * (t + 1) / threads;
-    std::vector<Index>& mine = wall_scratch_[t];
-    mine.clear();
-    for (long i = lo; i < hi; ++i) {
-      grid.for_each_within(points_.position[i], radius, [&](Index w) {
-        if (static_cast<std::size_t>(w) < solid_count) mine.push_back(w);
-      });
-      offset[i + 1] = static_cast<std::int64_t>(mine.size());  // within the block, for now
+  const std::size_t bonds = walls.bonds();
+  resize_with_slack(wall_omega_, bonds);
+  resize_with_slack(wall_weight_, bonds);
+  resize_with_slack(wall_pair_force_, bonds);
+  std::fill(wall_pair_force_.begin(), wall_pair_force_.end(), Vec<D>::Zero());
+  const std::int64_t* offset = walls.offset.data();
+  const Index* partner = walls.partner.data();
+  const double* omega = walls_.weights().data();
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i)
+    for (std::int64_t k = offset[i]; k < offset[i + 1]; ++k) {
+      const Index w = partner[k];
+      wall_omega_[k] = omega[k];
+      wall_weight_[k] = wall_omega_[k] * intact(solid, w) * solid.volume[w];
     }
-#pragma omp barrier
-#pragma omp single
-    {
-      std::size_t bonds = 0;
-      for (long s = 0; s < threads; ++s) bonds += wall_scratch_[s].size();
-      wall_partner_.resize(bonds);
-      wall_omega_.resize(bonds);
-      wall_weight_.resize(bonds);
-      wall_pair_force_.assign(bonds, Vec<D>::Zero());
-    }
-    std::int64_t base = 0;
-    for (long s = 0; s < t; ++s) base += static_cast<std::int64_t>(wall_scratch_[s].size());
-    for (long i = lo; i < hi; ++i) offset[i + 1] += base;
-    std::copy(mine.begin(), mine.end(), wall_partner_.begin() + base);
-    for (long i = lo; i < hi; ++i)
-      for (std::int64_t k = offset[i]; k < offset[i + 1]; ++k) {
-        const Index w = wall_partner_[k];
-        wall_omega_[k] = influence_.from_r2((solid.position[w] - points_.position[i]).squaredNorm());
-        wall_weight_[k] = wall_omega_[k] * intact(solid, w) * solid.volume[w];
-      }
-  }
   // Per solid point: its wall bonds in ascending fluid index, so that wall_pressures and
   // the reaction gather (no races) and add in the order of the serial scatter they replace.
-  transpose_csr(wall_offset_, wall_partner_, solid_count, wall_t_);
+  transpose_csr(walls.offset, walls.partner, solid_count, wall_t_);
 }
 
 // Adami et al. (2012): p_w = sum_f [p_f + rho_f (g - a_w).(y_w - y_f)] W / sum W,
@@ -237,6 +215,7 @@ void FluidSolidStep<D>::shepard_with_walls(const PointStore<D>& solid) {
   (void)solid;
   const long n = static_cast<long>(points_.size());
   const FluidFamily& fam = list_.family();
+  const std::vector<double>& omega = list_.weights();
   std::vector<double> filtered(points_.size());
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
@@ -247,11 +226,11 @@ void FluidSolidStep<D>::shepard_with_walls(const PointStore<D>& solid) {
     double sm = points_.mass[i], sv = points_.volume[i];
     for (std::int64_t k = fam.offset[i]; k < fam.offset[i + 1]; ++k) {
       const Index j = fam.partner[k];
-      sm += omega_[k] * points_.mass[j];
-      sv += omega_[k] * points_.volume[j];
+      sm += omega[k] * points_.mass[j];
+      sv += omega[k] * points_.volume[j];
     }
-    for (std::int64_t k = wall_offset_[i]; k < wall_offset_[i + 1]; ++k) {
-      sm += wall_weight_[k] * wall_rho_[wall_partner_[k]];
+    for (std::int64_t k = wall_offset()[i]; k < wall_offset()[i + 1]; ++k) {
+      sm += wall_weight_[k] * wall_rho_[wall_partner()[k]];
       sv += wall_weight_[k];
     }
     filtered[i] = sm / sv;
@@ -265,8 +244,8 @@ void FluidSolidStep<D>::add_wall_shape(const PointStore<D>& solid) {
   const long n = static_cast<long>(points_.size());
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i)
-    for (std::int64_t k = wall_offset_[i]; k < wall_offset_[i + 1]; ++k) {
-      const Vec<D> Y = solid.position[wall_partner_[k]] - points_.position[i];
+    for (std::int64_t k = wall_offset()[i]; k < wall_offset()[i + 1]; ++k) {
+      const Vec<D> Y = solid.position[wall_partner()[k]] - points_.position[i];
       const double wv = wall_weight_[k];
       fields_.shape[i].noalias() += (wv * Y) * Y.transpose();
       fields_.support_grad[i] += wv * Y;
@@ -288,8 +267,8 @@ void FluidSolidStep<D>::add_wall_velocity_gradient(const PointStore<D>& solid,
   const bool walls_rho = density_gradient && wall_rho_.size() == solid.size();
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i)
-    for (std::int64_t k = wall_offset_[i]; k < wall_offset_[i + 1]; ++k) {
-      const Index w = wall_partner_[k];
+    for (std::int64_t k = wall_offset()[i]; k < wall_offset()[i + 1]; ++k) {
+      const Index w = wall_partner()[k];
       const Vec<D> Y = solid.position[w] - points_.position[i];
       const double r = Y.norm();
       const Vec<D> vi = points_.velocity[i];
@@ -317,8 +296,8 @@ void FluidSolidStep<D>::wall_forces(const PointStore<D>& solid) {
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     Vec<D> sum = Vec<D>::Zero();
-    for (std::int64_t k = wall_offset_[i]; k < wall_offset_[i + 1]; ++k) {
-      const Index w = wall_partner_[k];
+    for (std::int64_t k = wall_offset()[i]; k < wall_offset()[i + 1]; ++k) {
+      const Index w = wall_partner()[k];
       const Vec<D> Y = solid.position[w] - points_.position[i];
       // T_f: the fluid point's own sigma M^-1 (paper), plus the wall's extrapolated
       // pressure with the fluid point's M^-1 (Adami, symmetric form).
@@ -395,7 +374,6 @@ void FluidSolidStep<D>::compute(const PointStore<D>& solid, std::size_t solid_co
   if (empty()) return;
   if (has_held_) follow_solid(solid, solid_count);
   const FluidFamily& fam = list_.update(points_.position);
-  compute_bond_weights(points_.position, fam, influence_, omega_);
   build_wall_families(solid, solid_count);
   compute_pressure(points_, material_);
   wall_pressures(solid);
@@ -406,7 +384,7 @@ void FluidSolidStep<D>::compute(const PointStore<D>& solid, std::size_t solid_co
   }
   // Two fused sweeps over the families (fluid/fluid_fused_passes.hpp): M, the raw
   // velocity gradient and the viscosity rates; then momentum and artificial viscosity.
-  accumulate_shape_gradient_and_viscosity_rates(points_, fam, omega_, material_, fields_);
+  accumulate_shape_gradient_and_viscosity_rates(points_, fam, list_.weights(), material_, fields_);
   add_wall_shape(solid);
   finalize_shape_tensors(points_, material_, ref_, fields_);
   compute_pressure(points_, material_);  // the surface clamp with this step's flags
@@ -414,7 +392,7 @@ void FluidSolidStep<D>::compute(const PointStore<D>& solid, std::size_t solid_co
   finalize_velocity_gradient(points_, fields_);
   compute_stress(points_, material_, fields_);
   finalize_viscosity_factors(points_, material_, material_.horizon(dx_), fields_);
-  compute_momentum_and_viscosity(points_, fam, omega_, material_, gravity_, fields_);
+  compute_momentum_and_viscosity(points_, fam, list_.weights(), material_, gravity_, fields_);
   wall_forces(solid);
   prescribe_inflow_forces();  // inflow points are not kicked (fluid_inflow.cpp)
 }
@@ -437,10 +415,10 @@ void FluidSolidStep<D>::advance(const PointStore<D>& solid, double dt) {
   const bool shift = material_.C_PST > 0;
   const bool gradient = shift || material_.density_diffusion > 0;
   const FluidFamily& fam = list_.family();
-  accumulate_velocity_gradient(points_, fam, omega_, fields_, gradient);
+  accumulate_velocity_gradient(points_, fam, list_.weights(), fields_, gradient);
   add_wall_velocity_gradient(solid, gradient);
   finalize_velocity_gradient(points_, fields_, gradient);
-  add_density_diffusion(points_, fam, omega_, material_, ref_, dx_, fields_);
+  add_density_diffusion(points_, fam, list_.weights(), material_, ref_, dx_, fields_);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     if (points_.flags[i] & kFluidHeld) continue;  // held: density and position fixed
@@ -464,7 +442,7 @@ void FluidSolidStep<D>::advance(const PointStore<D>& solid, double dt) {
     // call only; points the user excluded stay excluded.
     std::vector<Index> held;
     for (long i = 0; i < n; ++i)
-      if (static_cast<std::size_t>(i + 1) < wall_offset_.size() && wall_offset_[i + 1] > wall_offset_[i] &&
+      if (static_cast<std::size_t>(i + 1) < wall_offset().size() && wall_offset()[i + 1] > wall_offset()[i] &&
           !(points_.flags[i] & kFluidNoShift)) {
         points_.flags[i] |= kFluidNoShift;
         held.push_back(static_cast<Index>(i));
@@ -526,9 +504,9 @@ FluidReport FluidSolidStep<D>::report(const PointStore<D>& solid) const {
     r.kinetic += 0.5 * points_.mass[i] * points_.velocity[i].squaredNorm();
     r.potential -= points_.mass[i] * gravity_.dot(points_.position[i] - initial_position_[i]);
     bool inside = false;
-    if (wall_offset_.size() == n + 1)
-      for (std::int64_t k = wall_offset_[i]; k < wall_offset_[i + 1] && !inside; ++k) {
-        const Index w = wall_partner_[k];
+    if (wall_offset().size() == n + 1)
+      for (std::int64_t k = wall_offset()[i]; k < wall_offset()[i + 1] && !inside; ++k) {
+        const Index w = wall_partner()[k];
         if (intact(solid, w) > 0.5 &&
             (solid.position[w] - points_.position[i]).squaredNorm() < 0.25 * dx_ * dx_)
           inside = true;

@@ -6,7 +6,8 @@
 // Per step (called by Simulation::step):
 //   advance(solid, dt)  kick v += dt f/rho, L(v^{n+1}) -> continuity, drift, (shift)
 //   compute(solid, step) at the new configuration: families, wall families (every
-//                        solid point within delta, found anew), wall pressure, Shepard
+//                        solid point within delta, a Verlet list
+//                        filtered anew), wall pressure, Shepard
 //                        filter every N steps, M (Eq. 32), L, stress, forces (Eq. 23,
 //                        30-34) and the reaction on the solid points.
 #include <string>
@@ -21,6 +22,7 @@
 #include "perifrac/model/point_store.hpp"
 #include "perifrac/neighbors/csr_transpose.hpp"
 #include "perifrac/neighbors/fluid_neighbors.hpp"
+#include "perifrac/neighbors/wall_neighbors.hpp"
 
 namespace perifrac {
 
@@ -61,7 +63,7 @@ class FluidSolidStep {
   void inflow_values(std::vector<double>& row) const;
   const FluidInflow<D>& inflow() const { return inflow_; }
   FieldRegistry output_fields() const;
-  std::size_t bytes() const { return points_.bytes() + fields_.bytes() + list_.bytes(); }
+  std::size_t bytes() const { return points_.bytes() + fields_.bytes() + list_.bytes() + walls_.bytes(); }
 
  private:
   void build_wall_families(const PointStore<D>& solid, std::size_t solid_count);
@@ -88,18 +90,17 @@ class FluidSolidStep {
   FluidPoints<D> points_;
   FluidFields<D> fields_;
   FluidVerletList<D> list_;
-  std::vector<double> omega_;
   std::vector<int> fluid_of_point_;  // index into spec.fluids
   std::vector<Vec<D>> initial_position_;
   // Wall (fluid -> solid) families of the current configuration, CSR.
-  std::vector<std::int64_t> wall_offset_;
-  std::vector<Index> wall_partner_;
+  WallVerletList<D> walls_;
+  const std::vector<std::int64_t>& wall_offset() const { return walls_.family().offset; }
+  const std::vector<Index>& wall_partner() const { return walls_.family().partner; }
   std::vector<double> wall_omega_;   // omega(|Y|), raw
   std::vector<double> wall_weight_;  // omega (1 - damage) V_w: the weight in M, L and forces
   std::vector<Vec<D>> wall_pair_force_;  // force on the fluid point from this wall pair [N]
   // The wall families per solid point [0, solid_count): bond k and fluid point i, ascending i.
   CsrTranspose wall_t_;
-  std::vector<std::vector<Index>> wall_scratch_;  // per thread: partners found by its block
   // Per solid point (indexed like the solid store), valid where touched.
   std::vector<double> wall_p_, wall_rho_, wall_den_;
   std::vector<Vec<D>> wall_vbar_;

@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "perifrac/core/resize_with_slack.hpp"
+#include "perifrac/neighbors/candidate_filter.hpp"
 #include "perifrac/neighbors/cell_grid.hpp"
 
 namespace perifrac {
 
 template <int D>
-FluidVerletList<D>::FluidVerletList(double horizon, double skin) : horizon_(horizon), skin_(skin) {
+FluidVerletList<D>::FluidVerletList(double horizon, double skin, double inv_width2)
+    : horizon_(horizon), skin_(skin), inv_width2_(inv_width2) {
   if (!(horizon > 0) || !(skin > 0))
     throw std::invalid_argument("FluidVerletList: horizon and skin must be positive");
 }
@@ -42,7 +45,7 @@ void FluidVerletList<D>::rebuild(const std::vector<Vec<D>>& positions) {
       offset[i + 1] = c;
     }
     for (long i = 0; i < n; ++i) offset[i + 1] += offset[i];
-    candidates_.partner.resize(static_cast<std::size_t>(offset[n]));
+    resize_with_slack(candidates_.partner, static_cast<std::size_t>(offset[n]));
     Index* partner = candidates_.partner.data();
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) {
@@ -61,37 +64,8 @@ void FluidVerletList<D>::rebuild(const std::vector<Vec<D>>& positions) {
 
 template <int D>
 void FluidVerletList<D>::filter(const std::vector<Vec<D>>& positions) {
-  const long n = static_cast<long>(positions.size());
-  const double h2 = horizon_ * horizon_;
-  scratch_.resize(candidates_.partner.size());
-  count_.assign(static_cast<std::size_t>(n) + 1, 0);
-  const Vec<D>* y = positions.data();
-  const std::int64_t* coff = candidates_.offset.data();
-  const Index* cpart = candidates_.partner.data();
-  Index* out = scratch_.data();
-  std::int64_t* count = count_.data();
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    std::int64_t k = coff[i];
-    const Vec<D> yi = y[i];
-    // Branch-free: about a quarter of the candidates fail the test, in no predictable
-    // pattern, so a branch here mispredicts often. k <= c, so the store stays in the row.
-    for (std::int64_t c = coff[i]; c < coff[i + 1]; ++c) {
-      const Index j = cpart[c];
-      out[k] = j;
-      k += (y[j] - yi).squaredNorm() <= h2;
-    }
-    count[i + 1] = k - coff[i];
-  }
-  family_.offset.resize(static_cast<std::size_t>(n) + 1);
-  std::int64_t* offset = family_.offset.data();
-  offset[0] = 0;
-  for (long i = 0; i < n; ++i) offset[i + 1] = offset[i] + count[i + 1];
-  family_.partner.resize(static_cast<std::size_t>(offset[n]));
-  Index* partner = family_.partner.data();
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i)
-    std::copy(out + coff[i], out + coff[i] + count[i + 1], partner + offset[i]);
+  filter_candidates<D>(positions, positions, candidates_, horizon_, inv_width2_, family_, weights_,
+                       scratch_);
 }
 
 template <int D>
@@ -104,7 +78,7 @@ const FluidFamily& FluidVerletList<D>::update(const std::vector<Vec<D>>& positio
 template <int D>
 std::size_t FluidVerletList<D>::bytes() const {
   return candidates_.bytes() + family_.bytes() + built_at_.capacity() * sizeof(Vec<D>) +
-         scratch_.capacity() * sizeof(Index) + count_.capacity() * sizeof(std::int64_t);
+         scratch_.bytes() + weights_.capacity() * sizeof(double);
 }
 
 template <int D>

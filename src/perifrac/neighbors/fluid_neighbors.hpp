@@ -6,7 +6,8 @@
 // Every update() filters the candidates to exactly the points within delta of the
 // current positions, so the family is always B_x = {x' : |y' - y| <= delta}, the
 // point itself excluded. Both lists are CSR. The filter compares |Y|^2 <= delta^2,
-// which is symmetric in i and j bit for bit, so j is in i's family iff i is in j's.
+// which is symmetric in i and j bit for bit, so j is in i's family iff i is in j's
+// (neighbors/candidate_filter.hpp).
 #include <cstdint>
 #include <vector>
 
@@ -25,11 +26,19 @@ struct FluidFamily {
   }
 };
 
+// Scratch of a Verlet filter (neighbors/candidate_filter.hpp): a row buffer per thread.
+struct CandidateScratch {
+  std::vector<double> row;
+  std::size_t bytes() const { return row.capacity() * sizeof(double); }
+};
+
 template <int D>
 class FluidVerletList {
  public:
-  // horizon: the family radius delta; skin > 0: the extra search distance.
-  FluidVerletList(double horizon, double skin);
+  // horizon: the family radius delta; skin > 0: the extra search distance;
+  // inv_width2: the weights are omega = exp(-|Y|^2 inv_width2) (the fluid's Gaussian,
+  // fluid/fluid_influence.hpp; 0 gives omega = 1).
+  FluidVerletList(double horizon, double skin, double inv_width2 = 0.0);
 
   // Brings the family up to date with `positions`: rebuilds the candidates when
   // needs_rebuild(), then filters them. Returns the family (valid until the next call).
@@ -45,6 +54,8 @@ class FluidVerletList {
 
   const FluidFamily& family() const { return family_; }
   const FluidFamily& candidates() const { return candidates_; }
+  // omega of each bond of family(), computed by the filter (symmetric bit for bit).
+  const std::vector<double>& weights() const { return weights_; }
   double horizon() const { return horizon_; }
   double skin() const { return skin_; }
   long builds() const { return builds_; }  // number of rebuilds so far
@@ -55,13 +66,14 @@ class FluidVerletList {
 
   double horizon_;
   double skin_;
+  double inv_width2_;
   bool valid_ = false;
   long builds_ = 0;
   std::vector<Vec<D>> built_at_;  // positions at the last rebuild
   FluidFamily candidates_;
   FluidFamily family_;
-  std::vector<Index> scratch_;  // filtered partners at candidate offsets
-  std::vector<std::int64_t> count_;
+  std::vector<double> weights_;
+  CandidateScratch scratch_;
 };
 
 // Families by brute force (O(n^2)), for tests: all j != i with |y_j - y_i|^2 <= radius^2,

@@ -1,0 +1,59 @@
+#pragma once
+// Wall families of the fluid: for each fluid point, the solid points within delta of it
+// in the current configuration (the solid points act as fictitious fluid points).
+//
+// A Verlet list like FluidVerletList, but between two point sets that both move: the
+// candidates within delta + skin are found with a CellGrid over the solid and kept until
+// a fluid point or a solid point has moved more than skin/2 since that build (their
+// relative motion is then at most skin, so no partner within delta can be missed).
+// Every update() filters the candidates to exactly the solid points w < solid_count
+// with |y_w - y_i|^2 <= delta^2 and their Gaussian weights. A rigid box is
+// searched once; before, the wall search (a grid over every solid point and a query per
+// fluid point, every step) was 8 % of a 3D sloshing step.
+#include <cstdint>
+#include <vector>
+
+#include "perifrac/core/types.hpp"
+#include "perifrac/neighbors/fluid_neighbors.hpp"
+
+namespace perifrac {
+
+template <int D>
+class WallVerletList {
+ public:
+  // inv_width2: the weights omega = exp(-|Y|^2 inv_width2), as in FluidVerletList.
+  WallVerletList(double horizon, double skin, double inv_width2 = 0.0);
+
+  // Brings the wall families up to date: solid points [0, solid_count) of `solid` within
+  // the horizon of each point of `fluid`, in CSR (partners in a fixed order per build).
+  const FluidFamily& update(const std::vector<Vec<D>>& fluid, const std::vector<Vec<D>>& solid,
+                            std::size_t solid_count);
+  bool needs_rebuild(const std::vector<Vec<D>>& fluid, const std::vector<Vec<D>>& solid,
+                     std::size_t solid_count) const;
+  void invalidate() { valid_ = false; }
+
+  const FluidFamily& family() const { return family_; }
+  // omega(|y_w - y_i|) of each bond of family(), computed by the filter.
+  const std::vector<double>& weights() const { return weights_; }
+  long builds() const { return builds_; }
+  std::size_t bytes() const;
+
+ private:
+  void rebuild(const std::vector<Vec<D>>& fluid, const std::vector<Vec<D>>& solid,
+               std::size_t solid_count);
+  void filter(const std::vector<Vec<D>>& fluid, const std::vector<Vec<D>>& solid);
+
+  double horizon_;
+  double skin_;
+  double inv_width2_;
+  bool valid_ = false;
+  long builds_ = 0;
+  std::size_t solid_count_ = 0;
+  std::vector<Vec<D>> fluid_at_, solid_at_;  // positions at the last rebuild
+  FluidFamily candidates_;
+  FluidFamily family_;
+  std::vector<double> weights_;
+  CandidateScratch scratch_;
+};
+
+}  // namespace perifrac
