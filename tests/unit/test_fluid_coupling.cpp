@@ -3,6 +3,7 @@
 // total momentum (the reaction on the solid is equal and opposite); the guard.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "perifrac/app/simulation.hpp"
@@ -137,6 +138,42 @@ time: {steps: 20}
     EXPECT_EQ(f.density[i], rho0[i]);
     EXPECT_EQ(f.velocity[i].norm(), 0.0);
   }
+}
+
+// A symmetry plane through the loaded block: the half model (its fluid reaching 2 delta
+// across the plane, as the Sneddon case's share) must load the real half as the whole
+// model loads that half. The images of the block stand for its other half and act as
+// walls of the fluid (coupling.mirror_walls, the default); the images inside the fluid do
+// not. Without them the fluid next to the plane has a truncated M and pushes harder.
+double held_load_on_right_half(const std::string& extra, bool whole) {
+  const std::string text = std::string(R"(dimension: 2
+discretization: {spacing: 0.01}
+materials: {m: {density: 1000, youngs_modulus: 1e9, poisson_ratio: 0.25}}
+bodies:
+  - {name: block, material: m, region: {box: {min: [)") + (whole ? "0" : "0.3") +
+                           R"(, 0], max: [0.6, 0.1]}}}
+fluids:
+  - {name: water, region: {box: {min: [)" + (whole ? "-0.03" : "0.24") +
+                           R"(, -0.06], max: [0.63, 0]}}, rho0: 1000,
+     sound_speed: 100, hold_pressure: 2e4}
+time: {steps: 1}
+)" + extra;
+  Simulation<2> sim(read_case_text(text, "held_half.yaml"));
+  sim.initialise();
+  double total = 0;
+  for (std::size_t i = 0; i < sim.real_points(); ++i)
+    if (sim.points().reference[i][0] > 0.3) total += sim.points().volume[i] * sim.points().force[i][1];
+  return total;
+}
+
+TEST(FluidCoupling, MirrorWallsMakeTheHalfModelLoadLikeTheWhole) {
+  const double whole = held_load_on_right_half("", true);
+  const std::string plane = "symmetry_planes: [{axis: x, position: 0.3}]\n";
+  const double mirrored = held_load_on_right_half(plane, false);
+  const double unmirrored = held_load_on_right_half(plane + "coupling: {mirror_walls: false}\n", false);
+  // Measured: 1.000000000 with mirror walls, 1.006676 without.
+  EXPECT_NEAR(mirrored / whole, 1.0, 1e-8) << "unmirrored " << unmirrored / whole;
+  EXPECT_GT(std::abs(unmirrored / whole - 1.0), 1e-3);
 }
 
 }  // namespace

@@ -166,6 +166,9 @@ struct CouplingSpec {
   enum class WallModel { adami, paper };
   WallModel wall_model = WallModel::adami;
   bool free_slip = false;  // false: no slip
+  // Mirror images of the solid (symmetry planes) act as walls of the fluid where no fluid
+  // point lies within dx/2 of them (docs/coupling.md, "Symmetry planes").
+  bool mirror_walls = true;
 };
 
 // The opening of a crack along a face segment (2D), written to CSV (docs/case-file.md).

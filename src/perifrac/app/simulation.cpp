@@ -60,6 +60,7 @@ Simulation<D>::Simulation(const CaseSpec& spec) : spec_(spec), solid_(laws_, D) 
   double auto_dt = spec_.time.safety_factor * stable_dt_;
   if (!spec_.fluids.empty()) {  // fluid ids follow the solid ids
     fluid_ = std::make_unique<FluidSolidStep<D>>(spec_, static_cast<std::int64_t>(real_count_));
+    fluid_->set_mirror_roots(mirrors_.roots());
     const double fluid_dt = fluid_->time_step();  // has its own CFL factor
     stable_dt_ = std::min(stable_dt_, fluid_dt);
     auto_dt = std::min(auto_dt, fluid_dt);

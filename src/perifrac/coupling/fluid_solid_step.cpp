@@ -146,9 +146,50 @@ double FluidSolidStep<D>::time_step() const {
 }
 
 template <int D>
+void FluidSolidStep<D>::set_mirror_roots(const std::vector<std::pair<Index, Index>>& roots) {
+  root_of_.clear();
+  for (const auto& [image, root] : roots) {
+    if (root_of_.size() <= static_cast<std::size_t>(image)) root_of_.resize(image + 1, -1);
+    root_of_[image] = root;
+  }
+  image_walls_flagged_ = false;
+  walls_.invalidate();
+}
+
+template <int D>
+double FluidSolidStep<D>::wall_intact(const PointStore<D>& solid, Index w) const {
+  if (static_cast<std::size_t>(w) >= solid_count_ && static_cast<std::size_t>(w) < root_of_.size() &&
+      root_of_[w] >= 0)
+    return intact(solid, root_of_[w]);
+  return intact(solid, w);
+}
+
+// A symmetry plane mirrors the solid; the fluid on the far side is the user's (a fluid
+// region that reaches across the plane, as the Sneddon case's x = 0 share). An image with
+// fluid on it is where the mirrored fluid is, not solid; every other image is the
+// mirrored solid, and without it the fluid next to the plane had a truncated M that
+// pushed the face harder (Sneddon: 1.8 % at x = 0.1 l).
+template <int D>
+void FluidSolidStep<D>::flag_image_walls(const PointStore<D>& solid, std::size_t solid_count) {
+  image_walls_flagged_ = true;
+  image_walls_.assign(solid.size() > solid_count ? solid.size() - solid_count : 0, 0);
+  if (!spec_.coupling.mirror_walls || image_walls_.empty() || points_.size() == 0) return;
+  const double radius = 0.5 * dx_;
+  const CellGrid<D> grid(points_.position, radius);
+  for (std::size_t w = solid_count; w < solid.size(); ++w) {
+    if (w >= root_of_.size() || root_of_[w] < 0) continue;
+    bool covered = false;
+    grid.for_each_within(solid.position[w], radius, [&](Index) { covered = true; });
+    image_walls_[w - solid_count] = covered ? 0 : 1;
+  }
+  walls_.invalidate();
+}
+
+template <int D>
 void FluidSolidStep<D>::build_wall_families(const PointStore<D>& solid, std::size_t solid_count) {
   solid_count_ = solid_count;
-  const FluidFamily& walls = walls_.update(points_.position, solid.position, solid_count);
+  if (!image_walls_flagged_) flag_image_walls(solid, solid_count);
+  const FluidFamily& walls = walls_.update(points_.position, solid.position, solid_count, &image_walls_);
   const long n = static_cast<long>(points_.size());
   const std::size_t bonds = walls.bonds();
   resize_with_slack(wall_omega_, bonds);
@@ -163,11 +204,11 @@ void FluidSolidStep<D>::build_wall_families(const PointStore<D>& solid, std::siz
     for (std::int64_t k = offset[i]; k < offset[i + 1]; ++k) {
       const Index w = partner[k];
       wall_omega_[k] = omega[k];
-      wall_weight_[k] = wall_omega_[k] * intact(solid, w) * solid.volume[w];
+      wall_weight_[k] = wall_omega_[k] * wall_intact(solid, w) * solid.volume[w];
     }
   // Per solid point: its wall bonds in ascending fluid index, so that wall_pressures and
   // the reaction gather (no races) and add in the order of the serial scatter they replace.
-  transpose_csr(walls.offset, walls.partner, solid_count, wall_t_);
+  transpose_csr(walls.offset, walls.partner, solid.size(), wall_t_);
 }
 
 // Adami et al. (2012): p_w = sum_f [p_f + rho_f (g - a_w).(y_w - y_f)] W / sum W,
@@ -308,7 +349,7 @@ void FluidSolidStep<D>::wall_forces(const PointStore<D>& solid) {
       const double r = Y.norm();
       if (r < dx_ && rep > 0) {
         const double re = std::max(r, 0.1 * dx_);
-        f -= (points_.density[i] * rep * (1.0 - r / dx_) * intact(solid, w) / (re * re)) * Y;
+        f -= (points_.density[i] * rep * (1.0 - r / dx_) * wall_intact(solid, w) / (re * re)) * Y;
       }
       wall_pair_force_[k] = points_.volume[i] * f;
       sum += f;
@@ -322,7 +363,7 @@ void FluidSolidStep<D>::wall_forces(const PointStore<D>& solid) {
       wall_t_.offset.empty() ? 0 : static_cast<long>(std::min(solid.size(), wall_t_.offset.size() - 1));
 #pragma omp parallel for schedule(static)
   for (long w = 0; w < nw; ++w) {
-    if (solid.flags[w] & kRigid) continue;
+    if ((solid.flags[w] & kRigid) || static_cast<std::size_t>(w) >= solid_count_) continue;  // images: none
     Vec<D> r = Vec<D>::Zero();
     for (std::int64_t s = wall_t_.offset[w]; s < wall_t_.offset[w + 1]; ++s)
       r -= wall_pair_force_[wall_t_.entry[s]] / solid.volume[w];

@@ -48,7 +48,12 @@ class FluidSolidStep {
   // The fluid's stable time step (acoustic CFL, viscous, gravity terms).
   double time_step() const;
 
-  // Forces at the current configuration. Solid points [0, solid_count) take part.
+  // The symmetry planes' images (image index, real root): with coupling.mirror_walls the
+  // images that no fluid point overlaps are walls too, intact as their roots.
+  void set_mirror_roots(const std::vector<std::pair<Index, Index>>& roots);
+
+  // Forces at the current configuration. Solid points [0, solid_count) take part (and
+  // the images flagged by set_mirror_roots; they receive no reaction).
   void compute(const PointStore<D>& solid, std::size_t solid_count, long step);
   // solid.force += the fluid's reaction force density (from the last compute()).
   void add_reaction(PointStore<D>& solid) const;
@@ -67,6 +72,10 @@ class FluidSolidStep {
 
  private:
   void build_wall_families(const PointStore<D>& solid, std::size_t solid_count);
+  // Flags the images that stand for solid: no fluid point within dx/2 (first compute).
+  void flag_image_walls(const PointStore<D>& solid, std::size_t solid_count);
+  // The wall weight's share 1 - damage of solid point w (an image: that of its root).
+  double wall_intact(const PointStore<D>& solid, Index w) const;
   void wall_pressures(const PointStore<D>& solid);
   void shepard_with_walls(const PointStore<D>& solid);
   void add_wall_shape(const PointStore<D>& solid);
@@ -106,6 +115,9 @@ class FluidSolidStep {
   std::vector<Vec<D>> wall_vbar_;
   std::vector<Vec<D>> reaction_;  // force density on solid points [N/m^3]
   std::size_t solid_count_ = 0;
+  std::vector<Index> root_of_;                // per solid index: the root of an image, else -1
+  std::vector<std::uint8_t> image_walls_;     // per image (from solid_count): 1 = a wall
+  bool image_walls_flagged_ = false;
   FluidInflow<D> inflow_;
   // Held points (kFluidHeld) follow the solid: omega-weighted solid neighbours within 2 delta
   // of their initial position (reference configuration), CSR, built on the first compute().

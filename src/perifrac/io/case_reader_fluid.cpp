@@ -99,6 +99,7 @@ void read_fluids(const CaseContext& ctx, const MapView& root, RegionReader& regi
                                      : CouplingSpec::WallModel::paper;
     if (auto e = m.get("slip"))
       spec.coupling.free_slip = get_choice(ctx, *e, {"no_slip", "free_slip"}, "slip") == 1;
+    if (auto e = m.get("mirror_walls")) spec.coupling.mirror_walls = get_bool(ctx, *e);
   }
 }
 
@@ -134,6 +135,7 @@ std::string fluids_yaml(const CaseSpec& spec) {
   put(fmt::format("  wall_model: {}",
                   spec.coupling.wall_model == CouplingSpec::WallModel::adami ? "adami" : "paper"));
   put(fmt::format("  slip: {}", spec.coupling.free_slip ? "free_slip" : "no_slip"));
+  put(fmt::format("  mirror_walls: {}", spec.coupling.mirror_walls));
   return out;
 }
 

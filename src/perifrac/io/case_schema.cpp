@@ -109,7 +109,7 @@ struct SchemaStore {
                     {"surface_density_floor", v}, {"density_diffusion", v},
                     {"hold_pressure", v}, {"inflow", &inflow}});
     fluids = collection(SchemaNode::Kind::list, &fluid, "a list of fluids");
-    coupling = map_of({{"wall_model", v}, {"slip", v}});
+    coupling = map_of({{"wall_model", v}, {"slip", v}, {"mirror_walls", v}});
     contact = map_of({{"distance", v}, {"stiffness", v}, {"self_contact", v}, {"skin", v}});
 
     time = map_of({{"solver", v}, {"steps", v}, {"end_time", v}, {"dt", v}, {"safety_factor", v},

@@ -7,7 +7,9 @@
 // a fluid point or a solid point has moved more than skin/2 since that build (their
 // relative motion is then at most skin, so no partner within delta can be missed).
 // Every update() filters the candidates to exactly the solid points w < solid_count
-// with |y_w - y_i|^2 <= delta^2 and their Gaussian weights. A rigid box is
+// (and the flagged mirror images beyond, coupling.mirror_walls) with |y_w - y_i|^2 <=
+// delta^2, and their Gaussian weights. An image moves as its root does (reflected), so
+// watching the real points' motion covers the images. A rigid box is
 // searched once; before, the wall search (a grid over every solid point and a query per
 // fluid point, every step) was 8 % of a 3D sloshing step.
 #include <cstdint>
@@ -26,8 +28,12 @@ class WallVerletList {
 
   // Brings the wall families up to date: solid points [0, solid_count) of `solid` within
   // the horizon of each point of `fluid`, in CSR (partners in a fixed order per build).
+  // `image_walls` (optional, one flag per solid point from solid_count on): the points
+  // beyond solid_count flagged 1 are partners too (mirror images that stand for solid).
+  // A change of the flags needs invalidate().
   const FluidFamily& update(const std::vector<Vec<D>>& fluid, const std::vector<Vec<D>>& solid,
-                            std::size_t solid_count);
+                            std::size_t solid_count,
+                            const std::vector<std::uint8_t>* image_walls = nullptr);
   bool needs_rebuild(const std::vector<Vec<D>>& fluid, const std::vector<Vec<D>>& solid,
                      std::size_t solid_count) const;
   void invalidate() { valid_ = false; }
@@ -40,7 +46,7 @@ class WallVerletList {
 
  private:
   void rebuild(const std::vector<Vec<D>>& fluid, const std::vector<Vec<D>>& solid,
-               std::size_t solid_count);
+               std::size_t solid_count, const std::vector<std::uint8_t>* image_walls);
   void filter(const std::vector<Vec<D>>& fluid, const std::vector<Vec<D>>& solid);
 
   double horizon_;
@@ -49,6 +55,7 @@ class WallVerletList {
   bool valid_ = false;
   long builds_ = 0;
   std::size_t solid_count_ = 0;
+  std::size_t image_count_ = 0;
   std::vector<Vec<D>> fluid_at_, solid_at_;  // positions at the last rebuild
   FluidFamily candidates_;
   FluidFamily family_;
