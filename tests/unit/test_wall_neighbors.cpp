@@ -9,28 +9,13 @@
 #include "perifrac/fluid/fluid_influence.hpp"
 #include "perifrac/neighbors/fluid_neighbors.hpp"
 #include "perifrac/neighbors/wall_neighbors.hpp"
+#include "point_cloud_support.hpp"
 
 namespace perifrac {
 namespace {
 
-template <int D>
-std::vector<Vec<D>> random_cloud(std::size_t n, double side, std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(0.0, side);
-  std::vector<Vec<D>> p(n);
-  for (auto& x : p)
-    for (int d = 0; d < D; ++d) x[d] = u(rng);
-  return p;
-}
-
-template <int D>
-void displace(std::vector<Vec<D>>& p, double length, std::mt19937& rng) {
-  std::normal_distribution<double> g(0.0, 1.0);
-  for (auto& x : p) {
-    Vec<D> dir;
-    for (int d = 0; d < D; ++d) dir[d] = g(rng);
-    x += (length / dir.norm()) * dir;
-  }
-}
+using testing::displace;
+using testing::random_cloud;
 
 // Sorted (partner, weight) rows of a wall family.
 using Row = std::vector<std::pair<Index, double>>;

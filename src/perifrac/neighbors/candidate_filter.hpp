@@ -22,6 +22,18 @@
 
 namespace perifrac {
 
+// True if some point of `now` moved more than `limit` from `then` (n points each): the
+// rebuild test of the Verlet lists.
+template <int D>
+bool moved_beyond(const Vec<D>* now, const Vec<D>* then, long n, double limit) {
+  const double limit2 = limit * limit;
+  int moved = 0;
+#pragma omp parallel for schedule(static) reduction(| : moved)
+  for (long i = 0; i < n; ++i)
+    if ((now[i] - then[i]).squaredNorm() > limit2) moved = 1;
+  return moved != 0;
+}
+
 // |y_j - y_i|^2 for candidate c of row i (explicit fma, one order: see above).
 template <int D>
 [[gnu::always_inline]] inline double candidate_distance2(const double* yt, const Vec<D>& yi, Index j) {

@@ -19,15 +19,8 @@ FluidVerletList<D>::FluidVerletList(double horizon, double skin, double inv_widt
 template <int D>
 bool FluidVerletList<D>::needs_rebuild(const std::vector<Vec<D>>& positions) const {
   if (!valid_ || positions.size() != built_at_.size()) return true;
-  const long n = static_cast<long>(positions.size());
-  const double limit2 = 0.25 * skin_ * skin_;
-  const Vec<D>* y = positions.data();
-  const Vec<D>* y0 = built_at_.data();
-  int moved = 0;
-#pragma omp parallel for schedule(static) reduction(| : moved)
-  for (long i = 0; i < n; ++i)
-    if ((y[i] - y0[i]).squaredNorm() > limit2) moved = 1;
-  return moved != 0;
+  return moved_beyond<D>(positions.data(), built_at_.data(), static_cast<long>(positions.size()),
+                         0.5 * skin_);
 }
 
 template <int D>

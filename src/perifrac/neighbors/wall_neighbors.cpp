@@ -8,21 +8,6 @@
 
 namespace perifrac {
 
-namespace {
-
-// True if some point of `now` moved more than `limit` from `then` (same sizes).
-template <int D>
-bool moved_beyond(const Vec<D>* now, const Vec<D>* then, long n, double limit) {
-  const double limit2 = limit * limit;
-  int moved = 0;
-#pragma omp parallel for schedule(static) reduction(| : moved)
-  for (long i = 0; i < n; ++i)
-    if ((now[i] - then[i]).squaredNorm() > limit2) moved = 1;
-  return moved != 0;
-}
-
-}  // namespace
-
 template <int D>
 WallVerletList<D>::WallVerletList(double horizon, double skin, double inv_width2)
     : horizon_(horizon), skin_(skin), inv_width2_(inv_width2) {
