@@ -188,7 +188,12 @@ void FluidSolidStep<D>::flag_image_walls(const PointStore<D>& solid, std::size_t
 template <int D>
 void FluidSolidStep<D>::build_wall_families(const PointStore<D>& solid, std::size_t solid_count) {
   solid_count_ = solid_count;
-  if (!image_walls_flagged_) flag_image_walls(solid, solid_count);
+  // The flags follow the fluid: re-taken whenever the wall list is rebuilt (a moving fluid
+  // may come to cover an image or leave it).
+  const bool images = spec_.coupling.mirror_walls && !root_of_.empty();
+  if (!image_walls_flagged_ ||
+      (images && walls_.needs_rebuild(points_.position, solid.position, solid_count)))
+    flag_image_walls(solid, solid_count);
   const FluidFamily& walls = walls_.update(points_.position, solid.position, solid_count, &image_walls_);
   const long n = static_cast<long>(points_.size());
   const std::size_t bonds = walls.bonds();

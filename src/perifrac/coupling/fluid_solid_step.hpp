@@ -72,7 +72,8 @@ class FluidSolidStep {
 
  private:
   void build_wall_families(const PointStore<D>& solid, std::size_t solid_count);
-  // Flags the images that stand for solid: no fluid point within dx/2 (first compute).
+  // Flags the images that stand for solid: no fluid point within dx/2 (at the first
+  // compute and at every rebuild of the wall list).
   void flag_image_walls(const PointStore<D>& solid, std::size_t solid_count);
   // The wall weight's share 1 - damage of solid point w (an image: that of its root).
   double wall_intact(const PointStore<D>& solid, Index w) const;
