@@ -98,6 +98,33 @@ void check_wall_list(unsigned seed) {
 TEST(WallVerletList, MatchesBruteForceWhileBothSetsMove2D) { check_wall_list<2>(21); }
 TEST(WallVerletList, MatchesBruteForceWhileBothSetsMove3D) { check_wall_list<3>(22); }
 
+// Mirror images (the solid points from solid_count on) with image_cover > 0: partners
+// unless a fluid point lies within image_cover of them; the rule is re-judged at a rebuild.
+TEST(WallVerletList, UncoveredImagesArePartnersCoveredOnesAreNot) {
+  const double horizon = 0.3, cover = 0.05;
+  std::vector<Vec<2>> fluid = {Vec<2>(0.0, 0.0), Vec<2>(0.2, 0.0)};
+  // Real point 0; image 1 on top of fluid point 1 (covered); image 2 free.
+  std::vector<Vec<2>> solid = {Vec<2>(0.1, 0.1), Vec<2>(0.2, 0.01), Vec<2>(0.0, -0.1)};
+  auto partners = [](const FluidFamily& f, std::size_t i) {
+    std::vector<Index> row(f.partner.begin() + f.offset[i], f.partner.begin() + f.offset[i + 1]);
+    std::sort(row.begin(), row.end());
+    return row;
+  };
+  WallVerletList<2> with(horizon, 0.05, 1.0, cover);
+  with.update(fluid, solid, 1);
+  EXPECT_EQ(partners(with.family(), 0), (std::vector<Index>{0, 2}));
+  EXPECT_EQ(partners(with.family(), 1), (std::vector<Index>{0, 2}));
+  WallVerletList<2> without(horizon, 0.05, 1.0, 0.0);
+  without.update(fluid, solid, 1);
+  EXPECT_EQ(partners(without.family(), 0), (std::vector<Index>{0}));
+  // The fluid point leaves image 1 (a move over skin/2 forces a rebuild): now a partner.
+  fluid[1] = Vec<2>(0.2, 0.2);
+  with.update(fluid, solid, 1);
+  EXPECT_EQ(with.builds(), 2);
+  EXPECT_EQ(partners(with.family(), 1), (std::vector<Index>{0, 1}));
+  EXPECT_EQ(partners(with.family(), 0), (std::vector<Index>{0, 1, 2}));
+}
+
 TEST(WallVerletList, NoSolidAndNoFluid) {
   WallVerletList<3> list(1.0, 0.2, 1.0);
   std::vector<Vec<3>> fluid(3, Vec<3>::Zero()), solid;

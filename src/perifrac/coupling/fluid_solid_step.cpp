@@ -85,7 +85,8 @@ FluidSolidStep<D>::FluidSolidStep(const CaseSpec& spec, std::int64_t id_offset)
   ref_ = fluid_reference<D>(material_, dx_, cell_volume);
   influence_ = make_fluid_influence(material_, dx_);
   list_ = FluidVerletList<D>(spec.horizon() * (1.0 + 1e-9), 0.3 * dx_, influence_.inv_width2);
-  walls_ = WallVerletList<D>(influence_.horizon, 0.3 * dx_, influence_.inv_width2);
+  walls_ = WallVerletList<D>(influence_.horizon, 0.3 * dx_, influence_.inv_width2,
+                             spec.coupling.mirror_walls ? 0.5 * dx_ : 0.0);
 
   LatticeSpec lattice;
   lattice.dimension = D;
@@ -152,7 +153,6 @@ void FluidSolidStep<D>::set_mirror_roots(const std::vector<std::pair<Index, Inde
     if (root_of_.size() <= static_cast<std::size_t>(image)) root_of_.resize(image + 1, -1);
     root_of_[image] = root;
   }
-  image_walls_flagged_ = false;
   walls_.invalidate();
 }
 
@@ -164,40 +164,18 @@ double FluidSolidStep<D>::wall_intact(const PointStore<D>& solid, Index w) const
   return intact(solid, w);
 }
 
-// A symmetry plane mirrors the solid; the fluid on the far side is the user's (a fluid
-// region that reaches across the plane, as the Sneddon case's x = 0 share). An image with
-// fluid on it is where the mirrored fluid is, not solid; every other image is the
-// mirrored solid, and without it the fluid next to the plane had a truncated M that
-// pushed the face harder (Sneddon: 1.8 % at x = 0.1 l).
-template <int D>
-void FluidSolidStep<D>::flag_image_walls(const PointStore<D>& solid, std::size_t solid_count) {
-  image_walls_flagged_ = true;
-  image_walls_.assign(solid.size() > solid_count ? solid.size() - solid_count : 0, 0);
-  if (!spec_.coupling.mirror_walls || image_walls_.empty() || points_.size() == 0) return;
-  const double radius = 0.5 * dx_;
-  const CellGrid<D> grid(points_.position, radius);
-  for (std::size_t w = solid_count; w < solid.size(); ++w) {
-    if (w >= root_of_.size() || root_of_[w] < 0) continue;
-    bool covered = false;
-    grid.for_each_within(solid.position[w], radius, [&](Index) { covered = true; });
-    image_walls_[w - solid_count] = covered ? 0 : 1;
-  }
-  walls_.invalidate();
-}
-
 template <int D>
 void FluidSolidStep<D>::build_wall_families(const PointStore<D>& solid, std::size_t solid_count) {
   solid_count_ = solid_count;
-  // The flags follow the fluid: re-taken whenever the wall list is rebuilt (a moving fluid
-  // may come to cover an image or leave it).
-  const bool images = spec_.coupling.mirror_walls && !root_of_.empty();
-  if (!image_walls_flagged_ ||
-      (images && walls_.needs_rebuild(points_.position, solid.position, solid_count)))
-    flag_image_walls(solid, solid_count);
-  const FluidFamily& walls = walls_.update(points_.position, solid.position, solid_count, &image_walls_);
+  // With coupling.mirror_walls the images that stand for solid are walls too (the wall
+  // list decides which at each rebuild). A symmetry plane mirrors the solid; the fluid on
+  // the far side is the user's (a fluid region that reaches across the plane, as the
+  // Sneddon case's x = 0 share). An image with fluid on it is where the mirrored fluid is,
+  // not solid; every other image is the mirrored solid, and without it the fluid next to
+  // the plane had a truncated M that pushed the face harder (Sneddon: 1.8 % at x = 0.1 l).
+  const FluidFamily& walls = walls_.update(points_.position, solid.position, solid_count);
   const long n = static_cast<long>(points_.size());
   const std::size_t bonds = walls.bonds();
-  resize_with_slack(wall_omega_, bonds);
   resize_with_slack(wall_weight_, bonds);
   resize_with_slack(wall_pair_force_, bonds);
   std::fill(wall_pair_force_.begin(), wall_pair_force_.end(), Vec<D>::Zero());
@@ -208,8 +186,7 @@ void FluidSolidStep<D>::build_wall_families(const PointStore<D>& solid, std::siz
   for (long i = 0; i < n; ++i)
     for (std::int64_t k = offset[i]; k < offset[i + 1]; ++k) {
       const Index w = partner[k];
-      wall_omega_[k] = omega[k];
-      wall_weight_[k] = wall_omega_[k] * wall_intact(solid, w) * solid.volume[w];
+      wall_weight_[k] = omega[k] * wall_intact(solid, w) * solid.volume[w];
     }
   // Per solid point: its wall bonds in ascending fluid index, so that wall_pressures and
   // the reaction gather (no races) and add in the order of the serial scatter they replace.
@@ -228,6 +205,7 @@ void FluidSolidStep<D>::wall_pressures(const PointStore<D>& solid) {
   wall_vbar_.assign(ns, Vec<D>::Zero());
   const bool static_solve = spec_.time.solver == SolverKind::static_relaxation;
   const long nw = wall_t_.offset.empty() ? 0 : static_cast<long>(std::min(ns, wall_t_.offset.size() - 1));
+  const double* wall_omega = walls_.weights().data();  // omega(|Y|) per wall bond, raw
 #pragma omp parallel for schedule(static)
   for (long w = 0; w < nw; ++w) {
     const std::int64_t begin = wall_t_.offset[w], end = wall_t_.offset[w + 1];
@@ -240,7 +218,7 @@ void FluidSolidStep<D>::wall_pressures(const PointStore<D>& solid) {
     Vec<D> vbar = Vec<D>::Zero();
     for (std::int64_t s = begin; s < end; ++s) {
       const Index i = wall_t_.row[s];
-      const double W = wall_omega_[wall_t_.entry[s]];
+      const double W = wall_omega[wall_t_.entry[s]];
       p += W * (points_.pressure[i] +
                 points_.density[i] * (gravity_ - a_w).dot(solid.position[w] - points_.position[i]));
       den += W;

@@ -49,11 +49,12 @@ class FluidSolidStep {
   double time_step() const;
 
   // The symmetry planes' images (image index, real root): with coupling.mirror_walls the
-  // images that no fluid point overlaps are walls too, intact as their roots.
+  // images that no fluid point overlaps are walls too (the wall list decides which),
+  // intact as their roots.
   void set_mirror_roots(const std::vector<std::pair<Index, Index>>& roots);
 
-  // Forces at the current configuration. Solid points [0, solid_count) take part (and
-  // the images flagged by set_mirror_roots; they receive no reaction).
+  // Forces at the current configuration. Solid points [0, solid_count) take part (and,
+  // with coupling.mirror_walls, the uncovered images beyond; they receive no reaction).
   void compute(const PointStore<D>& solid, std::size_t solid_count, long step);
   // solid.force += the fluid's reaction force density (from the last compute()).
   void add_reaction(PointStore<D>& solid) const;
@@ -72,9 +73,6 @@ class FluidSolidStep {
 
  private:
   void build_wall_families(const PointStore<D>& solid, std::size_t solid_count);
-  // Flags the images that stand for solid: no fluid point within dx/2 (at the first
-  // compute and at every rebuild of the wall list).
-  void flag_image_walls(const PointStore<D>& solid, std::size_t solid_count);
   // The wall weight's share 1 - damage of solid point w (an image: that of its root).
   double wall_intact(const PointStore<D>& solid, Index w) const;
   void wall_pressures(const PointStore<D>& solid);
@@ -106,7 +104,6 @@ class FluidSolidStep {
   WallVerletList<D> walls_;
   const std::vector<std::int64_t>& wall_offset() const { return walls_.family().offset; }
   const std::vector<Index>& wall_partner() const { return walls_.family().partner; }
-  std::vector<double> wall_omega_;   // omega(|Y|), raw
   std::vector<double> wall_weight_;  // omega (1 - damage) V_w: the weight in M, L and forces
   std::vector<Vec<D>> wall_pair_force_;  // force on the fluid point from this wall pair [N]
   // The wall families per solid point [0, solid_count): bond k and fluid point i, ascending i.
@@ -116,9 +113,7 @@ class FluidSolidStep {
   std::vector<Vec<D>> wall_vbar_;
   std::vector<Vec<D>> reaction_;  // force density on solid points [N/m^3]
   std::size_t solid_count_ = 0;
-  std::vector<Index> root_of_;                // per solid index: the root of an image, else -1
-  std::vector<std::uint8_t> image_walls_;     // per image (from solid_count): 1 = a wall
-  bool image_walls_flagged_ = false;
+  std::vector<Index> root_of_;  // per solid index: the root of an image, else -1
   FluidInflow<D> inflow_;
   // Held points (kFluidHeld) follow the solid: omega-weighted solid neighbours within 2 delta
   // of their initial position (reference configuration), CSR, built on the first compute().

@@ -18,9 +18,38 @@
 #include "perifrac/core/exp_nonpositive.hpp"
 #include "perifrac/core/resize_with_slack.hpp"
 #include "perifrac/core/types.hpp"
+#include "perifrac/neighbors/cell_grid.hpp"
 #include "perifrac/neighbors/fluid_neighbors.hpp"
 
 namespace perifrac {
+
+// The rebuild half of a Verlet list: for each query point i, every grid point j within
+// `radius` that partner_of(i, j) maps to an index >= 0 (that index is stored), in CSR.
+// Two passes (count, then fill), so the rows come out in the grid's order.
+template <int D, typename PartnerOf>
+void find_candidates(const CellGrid<D>& grid, const std::vector<Vec<D>>& query, double radius,
+                     PartnerOf partner_of, FluidFamily& candidates) {
+  const long n = static_cast<long>(query.size());
+  candidates.offset.assign(static_cast<std::size_t>(n) + 1, 0);
+  std::int64_t* offset = candidates.offset.data();
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    std::int64_t c = 0;
+    grid.for_each_within(query[i], radius, [&](Index j) { c += partner_of(i, j) >= 0; });
+    offset[i + 1] = c;
+  }
+  for (long i = 0; i < n; ++i) offset[i + 1] += offset[i];
+  resize_with_slack(candidates.partner, static_cast<std::size_t>(offset[n]));
+  Index* partner = candidates.partner.data();
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    std::int64_t k = offset[i];
+    grid.for_each_within(query[i], radius, [&](Index j) {
+      const Index p = partner_of(i, j);
+      if (p >= 0) partner[k++] = p;
+    });
+  }
+}
 
 // True if some point of `now` moved more than `limit` from `then` (n points each): the
 // rebuild test of the Verlet lists.

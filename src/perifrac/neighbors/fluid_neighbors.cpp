@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "perifrac/core/resize_with_slack.hpp"
 #include "perifrac/neighbors/candidate_filter.hpp"
 #include "perifrac/neighbors/cell_grid.hpp"
 
@@ -25,29 +24,13 @@ bool FluidVerletList<D>::needs_rebuild(const std::vector<Vec<D>>& positions) con
 
 template <int D>
 void FluidVerletList<D>::rebuild(const std::vector<Vec<D>>& positions) {
-  const long n = static_cast<long>(positions.size());
   const double radius = horizon_ + skin_;
-  candidates_.offset.assign(static_cast<std::size_t>(n) + 1, 0);
-  if (n > 0) {
+  if (!positions.empty()) {
     const CellGrid<D> grid(positions, radius);
-    std::int64_t* offset = candidates_.offset.data();
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
-      std::int64_t c = 0;
-      grid.for_each_within(positions[i], radius, [&](Index j) { c += (j != i); });
-      offset[i + 1] = c;
-    }
-    for (long i = 0; i < n; ++i) offset[i + 1] += offset[i];
-    resize_with_slack(candidates_.partner, static_cast<std::size_t>(offset[n]));
-    Index* partner = candidates_.partner.data();
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
-      std::int64_t k = offset[i];
-      grid.for_each_within(positions[i], radius, [&](Index j) {
-        if (j != i) partner[k++] = j;
-      });
-    }
+    find_candidates<D>(grid, positions, radius,
+                       [](long i, Index j) { return j != i ? j : Index{-1}; }, candidates_);
   } else {
+    candidates_.offset.assign(1, 0);
     candidates_.partner.clear();
   }
   built_at_ = positions;

@@ -2,15 +2,15 @@
 
 #include <stdexcept>
 
-#include "perifrac/core/resize_with_slack.hpp"
 #include "perifrac/neighbors/candidate_filter.hpp"
 #include "perifrac/neighbors/cell_grid.hpp"
 
 namespace perifrac {
 
 template <int D>
-WallVerletList<D>::WallVerletList(double horizon, double skin, double inv_width2)
-    : horizon_(horizon), skin_(skin), inv_width2_(inv_width2) {
+WallVerletList<D>::WallVerletList(double horizon, double skin, double inv_width2,
+                                  double image_cover)
+    : horizon_(horizon), skin_(skin), inv_width2_(inv_width2), image_cover_(image_cover) {
   if (!(horizon > 0) || !(skin > 0))
     throw std::invalid_argument("WallVerletList: horizon and skin must be positive");
 }
@@ -29,37 +29,29 @@ bool WallVerletList<D>::needs_rebuild(const std::vector<Vec<D>>& fluid,
 
 template <int D>
 void WallVerletList<D>::rebuild(const std::vector<Vec<D>>& fluid, const std::vector<Vec<D>>& solid,
-                                std::size_t solid_count,
-                                const std::vector<std::uint8_t>* image_walls) {
-  const long n = static_cast<long>(fluid.size());
+                                std::size_t solid_count) {
   const double radius = horizon_ + skin_;
-  candidates_.offset.assign(static_cast<std::size_t>(n) + 1, 0);
-  candidates_.partner.clear();
-  if (n > 0 && solid_count > 0) {
-    // The searched points: the real ones and the flagged images, in solid index order.
+  if (!fluid.empty() && solid_count > 0) {
+    // The searched points, in solid index order: the real ones, and with image_cover > 0
+    // the images no fluid point lies within image_cover of (taken anew at every rebuild:
+    // a moving fluid may come to cover an image or leave it).
     std::vector<Index> searched;
-    for (std::size_t w = 0; w < solid.size(); ++w)
-      if (w < solid_count || (image_walls && w - solid_count < image_walls->size() &&
-                              (*image_walls)[w - solid_count]))
-        searched.push_back(static_cast<Index>(w));
+    for (std::size_t w = 0; w < solid_count; ++w) searched.push_back(static_cast<Index>(w));
+    if (image_cover_ > 0 && solid.size() > solid_count) {
+      const CellGrid<D> fluid_grid(fluid, image_cover_);
+      for (std::size_t w = solid_count; w < solid.size(); ++w) {
+        bool covered = false;
+        fluid_grid.for_each_within(solid[w], image_cover_, [&](Index) { covered = true; });
+        if (!covered) searched.push_back(static_cast<Index>(w));
+      }
+    }
     std::vector<Vec<D>> at(searched.size());
     for (std::size_t s = 0; s < searched.size(); ++s) at[s] = solid[searched[s]];
     const CellGrid<D> grid(at, radius);
-    std::int64_t* offset = candidates_.offset.data();
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
-      std::int64_t c = 0;
-      grid.for_each_within(fluid[i], radius, [&](Index) { ++c; });
-      offset[i + 1] = c;
-    }
-    for (long i = 0; i < n; ++i) offset[i + 1] += offset[i];
-    resize_with_slack(candidates_.partner, static_cast<std::size_t>(offset[n]));
-    Index* partner = candidates_.partner.data();
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
-      std::int64_t k = offset[i];
-      grid.for_each_within(fluid[i], radius, [&](Index s) { partner[k++] = searched[s]; });
-    }
+    find_candidates<D>(grid, fluid, radius, [&](long, Index s) { return searched[s]; }, candidates_);
+  } else {
+    candidates_.offset.assign(fluid.size() + 1, 0);
+    candidates_.partner.clear();
   }
   fluid_at_ = fluid;
   solid_at_.assign(solid.begin(), solid.begin() + static_cast<long>(solid_count));
@@ -72,9 +64,8 @@ void WallVerletList<D>::rebuild(const std::vector<Vec<D>>& fluid, const std::vec
 template <int D>
 const FluidFamily& WallVerletList<D>::update(const std::vector<Vec<D>>& fluid,
                                              const std::vector<Vec<D>>& solid,
-                                             std::size_t solid_count,
-                                             const std::vector<std::uint8_t>* image_walls) {
-  if (needs_rebuild(fluid, solid, solid_count)) rebuild(fluid, solid, solid_count, image_walls);
+                                             std::size_t solid_count) {
+  if (needs_rebuild(fluid, solid, solid_count)) rebuild(fluid, solid, solid_count);
   filter_candidates<D>(fluid, solid, candidates_, horizon_, inv_width2_, family_, weights_, scratch_);
   return family_;
 }

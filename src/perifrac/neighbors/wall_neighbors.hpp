@@ -7,9 +7,10 @@
 // a fluid point or a solid point has moved more than skin/2 since that build (their
 // relative motion is then at most skin, so no partner within delta can be missed).
 // Every update() filters the candidates to exactly the solid points w < solid_count
-// (and the flagged mirror images beyond, coupling.mirror_walls) with |y_w - y_i|^2 <=
-// delta^2, and their Gaussian weights. An image moves as its root does (reflected), so
-// watching the real points' motion covers the images. A rigid box is
+// (and, with image_cover > 0, the mirror images beyond that no fluid point covered at the
+// last rebuild: coupling.mirror_walls) with |y_w - y_i|^2 <= delta^2, and their Gaussian
+// weights. An image moves as its root does (reflected), so watching the real points'
+// motion covers the images. A rigid box is
 // searched once; before, the wall search (a grid over every solid point and a query per
 // fluid point, every step) was 8 % of a 3D sloshing step.
 #include <cstdint>
@@ -24,16 +25,16 @@ template <int D>
 class WallVerletList {
  public:
   // inv_width2: the weights omega = exp(-|Y|^2 inv_width2), as in FluidVerletList.
-  WallVerletList(double horizon, double skin, double inv_width2 = 0.0);
+  // image_cover > 0: the solid points from solid_count on (mirror images) are partners
+  // too, except those with a fluid point within image_cover (judged at each rebuild);
+  // 0: they never are.
+  WallVerletList(double horizon, double skin, double inv_width2 = 0.0, double image_cover = 0.0);
 
-  // Brings the wall families up to date: solid points [0, solid_count) of `solid` within
-  // the horizon of each point of `fluid`, in CSR (partners in a fixed order per build).
-  // `image_walls` (optional, one flag per solid point from solid_count on): the points
-  // beyond solid_count flagged 1 are partners too (mirror images that stand for solid).
-  // A change of the flags needs invalidate().
+  // Brings the wall families up to date: solid points [0, solid_count) of `solid` (and
+  // the uncovered images, see image_cover) within the horizon of each point of `fluid`,
+  // in CSR (partners in a fixed order per build).
   const FluidFamily& update(const std::vector<Vec<D>>& fluid, const std::vector<Vec<D>>& solid,
-                            std::size_t solid_count,
-                            const std::vector<std::uint8_t>* image_walls = nullptr);
+                            std::size_t solid_count);
   bool needs_rebuild(const std::vector<Vec<D>>& fluid, const std::vector<Vec<D>>& solid,
                      std::size_t solid_count) const;
   void invalidate() { valid_ = false; }
@@ -46,12 +47,12 @@ class WallVerletList {
 
  private:
   void rebuild(const std::vector<Vec<D>>& fluid, const std::vector<Vec<D>>& solid,
-               std::size_t solid_count, const std::vector<std::uint8_t>* image_walls);
-  void filter(const std::vector<Vec<D>>& fluid, const std::vector<Vec<D>>& solid);
+               std::size_t solid_count);
 
   double horizon_;
   double skin_;
   double inv_width2_;
+  double image_cover_;
   bool valid_ = false;
   long builds_ = 0;
   std::size_t solid_count_ = 0;
