@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-TOP, CENTRE, SIGMA, NOTCH = 0.15, 0.1, 1e6, 0.01
+TOP, CENTRE, NOTCH = 0.15, 0.1, 0.01
 
 
 def read_vtu(path: Path):
@@ -59,8 +59,13 @@ def plot_all(res: dict, out: Path, kgd) -> None:
     for q, style, label in ((2 * res["rate"], "k-", "KGD, q = 2 x rate (consistent)"),
                             (res["rate"], "k--", "KGD, q = rate (paper's reading)")):
         l_a, p_a, _ = kgd(ta, q, res["e_prime"], res["k_prime"])
-        ax[0].plot(ta * 1e3, (p_a + SIGMA) / 1e6, style, lw=1, label=label + " + 1 MPa")
+        ax[0].plot(ta * 1e3, (p_a + res["sigma"]) / 1e6, style, lw=1,
+                   label=label + f" + {res['sigma'] / 1e6:g} MPa")
         ax[1].plot(ta * 1e3, l_a * 1e3, style, lw=1, label=label)
+    from finite_body_reference import finite_body_kgd
+    l_f, p_f = finite_body_kgd(ta, res["rate"], res["e_prime"], res["k_ic"])
+    ax[0].plot(ta * 1e3, (p_f + res["sigma"]) / 1e6, "k:", lw=1.2, label="same, finite specimen (FE)")
+    ax[1].plot(ta * 1e3, l_f * 1e3, "k:", lw=1.2, label="same, finite specimen (FE)")
     ax[0].plot(t * 1e3, s["injection_pressure"] / 1e6, "C0", lw=1.2, label="perifrac: injection pressure")
     ax[1].plot(t * 1e3, np.maximum(NOTCH, s["crack_length"]) * 1e3, "C0", lw=1.2,
                label="perifrac: damage >= 0.4 front")
