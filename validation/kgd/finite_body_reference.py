@@ -73,6 +73,10 @@ HALF_WIDTH, DEPTH = 0.1, 0.15  # the half model x - 0.1 in [0, 0.1], y in [0, 0.
 K_IC, Q_WING = 1.88e6, 0.0008  # benchmark toughness [Pa m^0.5], rate per unit thickness [m^2/s]
 HERE = Path(__file__).resolve().parent
 DEFAULT_TABLE = HERE / "finite_body_kgd.csv"
+sys.path.insert(0, str(HERE.parent))
+from plane_strain_q9 import reference_stiffness  # noqa: E402  (shared with sneddon_crack)
+
+KA, KB, KC = reference_stiffness(E, NU)
 
 
 def size(r: float, h: float) -> float:
@@ -89,36 +93,6 @@ def graded(length: float, h: float) -> np.ndarray:
         if length - edges[-1] < 0.3 * s:
             edges[-1] = length
     return np.array(edges)
-
-
-def reference_stiffness() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """K_e(a, b) = Ka b/a + Kb a/b + Kc for a rectangle of half-sides a (x), b (y) (9 nodes,
-    local node iy*3 + ix, dofs interleaved x, y)."""
-    lam = E * NU / ((1 + NU) * (1 - 2 * NU))
-    mu = E / (2 * (1 + NU))
-    d = np.array([[lam + 2 * mu, lam, 0], [lam, lam + 2 * mu, 0], [0, 0, mu]])
-    gauss = np.array([-np.sqrt(0.6), 0.0, np.sqrt(0.6)])
-    weights = np.array([5.0, 8.0, 5.0]) / 9.0
-    shape = lambda s: np.array([s * (s - 1) / 2, 1 - s * s, s * (s + 1) / 2])
-    slope = lambda s: np.array([s - 0.5, -2 * s, s + 0.5])
-    ka, kb, kc = (np.zeros((18, 18)) for _ in range(3))
-    for i, s in enumerate(gauss):
-        for j, t in enumerate(gauss):
-            w = weights[i] * weights[j]
-            dn_ds = np.outer(shape(t), slope(s)).ravel()
-            dn_dt = np.outer(slope(t), shape(s)).ravel()
-            bs, bt = np.zeros((3, 18)), np.zeros((3, 18))
-            bs[0, 0::2] = dn_ds
-            bs[2, 1::2] = dn_ds
-            bt[1, 1::2] = dn_dt
-            bt[2, 0::2] = dn_dt
-            ka += w * bs.T @ d @ bs
-            kb += w * bt.T @ d @ bt
-            kc += w * (bs.T @ d @ bt + bt.T @ d @ bs)
-    return ka, kb, kc
-
-
-KA, KB, KC = reference_stiffness()
 
 
 def compliance(l: float, h: float) -> tuple[float, float, int]:

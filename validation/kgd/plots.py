@@ -33,8 +33,10 @@ def opening(xyz, fields, dx):
     the points within 1.5 dx of the centre line (reference positions)."""
     u = fields["displacement"]
     ref = xyz - u
-    # Points with (almost) every bond broken are loose fragments, not crack faces.
-    near = (np.abs(ref[:, 0] - CENTRE) < 1.5 * dx) & (fields["damage"] < 0.95)
+    # Points with (almost) every bond broken, or carried more than 5 dx away, are loose
+    # fragments (they no longer interact and can cross the block), not crack faces.
+    loose = (fields["damage"] >= 0.95) | (np.linalg.norm(u, axis=1) > 5 * dx)
+    near = (np.abs(ref[:, 0] - CENTRE) < 1.5 * dx) & ~loose
     bins = np.arange(0, TOP + dx, dx)
     ys, ws = [], []
     for lo, hi in zip(bins[:-1], bins[1:]):

@@ -35,6 +35,8 @@ import scipy.sparse.linalg as sparse_linalg
 
 E, NU, P, L_CRACK = 10e9, 0.2, 17.5e6, 1.0  # Table 2 rock; the factor is independent of p
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent))
+from plane_strain_q9 import reference_stiffness  # noqa: E402  (shared with kgd)
 
 
 def element_edges(length: float, h: float, fine_to: float, growth: float) -> np.ndarray:
@@ -46,33 +48,6 @@ def element_edges(length: float, h: float, fine_to: float, growth: float) -> np.
         if length - edges[-1] < 0.3 * size:
             edges[-1] = length
     return np.array(edges)
-
-
-def reference_stiffness() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """K_e(a, b) = Ka b/a + Kb a/b + Kc for a rectangle of half-sides a, b (9 nodes,
-    local node iy*3 + ix, dofs interleaved x, y)."""
-    lam = E * NU / ((1 + NU) * (1 - 2 * NU))
-    mu = E / (2 * (1 + NU))
-    d = np.array([[lam + 2 * mu, lam, 0], [lam, lam + 2 * mu, 0], [0, 0, mu]])
-    gauss = np.array([-np.sqrt(0.6), 0.0, np.sqrt(0.6)])
-    weights = np.array([5.0, 8.0, 5.0]) / 9.0
-    shape = lambda s: np.array([s * (s - 1) / 2, 1 - s * s, s * (s + 1) / 2])
-    slope = lambda s: np.array([s - 0.5, -2 * s, s + 0.5])
-    ka, kb, kc = (np.zeros((18, 18)) for _ in range(3))
-    for i, s in enumerate(gauss):
-        for j, t in enumerate(gauss):
-            w = weights[i] * weights[j]
-            dn_ds = np.outer(shape(t), slope(s)).ravel()
-            dn_dt = np.outer(slope(t), shape(s)).ravel()
-            bs, bt = np.zeros((3, 18)), np.zeros((3, 18))
-            bs[0, 0::2] = dn_ds
-            bs[2, 1::2] = dn_ds
-            bt[1, 1::2] = dn_dt
-            bt[2, 0::2] = dn_dt
-            ka += w * bs.T @ d @ bs
-            kb += w * bt.T @ d @ bt
-            kc += w * (bs.T @ d @ bt + bt.T @ d @ bs)
-    return ka, kb, kc
 
 
 def aperture(body: float, h: float) -> tuple[np.ndarray, np.ndarray]:
@@ -88,7 +63,7 @@ def aperture(body: float, h: float) -> tuple[np.ndarray, np.ndarray]:
     nodes = np.stack([(2 * ey + iy) * row + 2 * ex + ix for iy in range(3) for ix in range(3)], 1)
     dofs = np.empty((len(ex), 18), dtype=np.int64)
     dofs[:, 0::2], dofs[:, 1::2] = 2 * nodes, 2 * nodes + 1
-    ka, kb, kc = reference_stiffness()
+    ka, kb, kc = reference_stiffness(E, NU)
     ke = ka[None] * (b / a)[:, None, None] + kb[None] * (a / b)[:, None, None] + kc[None]
     ndof = 2 * row * (2 * ny + 1)
     stiffness = sparse.coo_matrix((ke.ravel(), (np.repeat(dofs, 18, 1).ravel(),
