@@ -29,22 +29,25 @@ def frames(out: Path, stem: str):
 
 
 def opening(xyz, fields, dx):
-    """w(y) = mean u_x right of the crack - mean u_x left of it, per row of width dx, from
-    the points within 1.5 dx of the centre line (reference positions)."""
+    """w(y) per lattice row below the notch: the largest widening of the gap between
+    neighbouring points of the row within 4 dx of the centre line (current minus reference
+    gap), which is where the fracture crosses the row even where it wanders off x = 0.1."""
     u = fields["displacement"]
     ref = xyz - u
     # Points with (almost) every bond broken, or carried more than 5 dx away, are loose
     # fragments (they no longer interact and can cross the block), not crack faces.
     loose = (fields["damage"] >= 0.95) | (np.linalg.norm(u, axis=1) > 5 * dx)
-    near = (np.abs(ref[:, 0] - CENTRE) < 1.5 * dx) & ~loose
-    bins = np.arange(0, TOP + dx, dx)
+    band = (np.abs(ref[:, 0] - CENTRE) < 4 * dx) & ~loose & (ref[:, 1] < TOP - NOTCH)
+    rows = np.round(ref[band, 1] / dx).astype(int)
     ys, ws = [], []
-    for lo, hi in zip(bins[:-1], bins[1:]):
-        row = near & (ref[:, 1] >= lo) & (ref[:, 1] < hi) & (ref[:, 1] < TOP - NOTCH)
-        right, left = row & (ref[:, 0] > CENTRE), row & (ref[:, 0] < CENTRE)
-        if right.any() and left.any():
-            ys.append(0.5 * (lo + hi))
-            ws.append(np.median(u[right, 0]) - np.median(u[left, 0]))
+    for row in np.unique(rows):
+        sel = np.nonzero(band)[0][rows == row]
+        if sel.size < 2:
+            continue
+        order = sel[np.argsort(ref[sel, 0])]
+        widening = np.diff(xyz[order, 0]) - np.diff(ref[order, 0])
+        ys.append(row * dx)
+        ws.append(max(0.0, float(widening.max())))
     return np.array(ys), np.array(ws)
 
 
