@@ -28,8 +28,7 @@ TOUGHNESS_L0 = (0.02, 0.04)
 def toughness_case(case: dict, l0: float) -> dict:
     dx = float(case["discretization"]["spacing"])
     mat_name, mat = next(iter(case["materials"].items()))
-    e_prime = float(mat["youngs_modulus"]) / (1 - float(mat["poisson_ratio"]) ** 2)
-    _, p_lefm = finite_body_kgd_pressure(l0, float(mat["fracture_toughness"]), e_prime)
+    _, p_lefm = lefm_breakdown(l0, float(mat["fracture_toughness"]))
     p_max = 3 * p_lefm
     dt = 5e-4 * dx
     steps = int(round(TOUGHNESS_RAMP / dt))
@@ -53,8 +52,8 @@ def toughness_case(case: dict, l0: float) -> dict:
                     "direction": [0, -1], "threshold": 0.4}]}
 
 
-def finite_body_kgd_pressure(l0: float, k_ic: float, e_prime: float) -> tuple[float, float]:
-    """(k(l0), K_IC / k(l0)) from the finite-body table."""
+def lefm_breakdown(l0: float, k_ic: float) -> tuple[float, float]:
+    """(k(l0), K_IC / k(l0)) from the finite-body table (k = K/p does not depend on E')."""
     l, _, k_ratio = load_table(None).T
     k = float(np.interp(l0, l, k_ratio)) * np.sqrt(np.pi * l0)
     return float(k), float(k_ic / k)
@@ -64,8 +63,7 @@ def evaluate_toughness(res: dict, l0: float) -> dict:
     c, s = res["case"], res["series"]
     mat = next(iter(c["materials"].values()))
     k_ic = float(mat["fracture_toughness"])
-    e_prime = float(mat["youngs_modulus"]) / (1 - float(mat["poisson_ratio"]) ** 2)
-    k, p_lefm = finite_body_kgd_pressure(l0, k_ic, e_prime)
+    k, p_lefm = lefm_breakdown(l0, k_ic)
     dx = float(c["discretization"]["spacing"])
     p_max = float(c["boundary_conditions"][1]["pressure"]["value"])
     ramp = lambda row: p_max * min(1.0, float(s["time"][row]) / TOUGHNESS_RAMP)  # noqa: E731
