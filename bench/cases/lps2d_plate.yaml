@@ -13,6 +13,7 @@ materials:
     poisson_ratio: 0.2
     influence: gaussian
     fracture_energy: 50
+    fracture_calibration: none  # kept as the earlier benchmark figures were measured
 bodies:
   - name: plate
     material: rock

@@ -33,6 +33,7 @@ materials:
     poisson_ratio: 0.2
     influence_alpha: 0.5
     fracture_energy: 22.9
+    fracture_calibration: none
   steel:
     model: pmb
     density: 7850
@@ -110,6 +111,7 @@ bodies:
     rigid: yes
 precracks:
   - rectangle: {corner: [0, 0.025, 0], edge1: [0.02, 0, 0], edge2: [0, 0, 0.02]}
+  - disk: {center: [0.05, 0.025, 0.01], normal: [0, 2, 0], radius: 0.005}
 boundary_conditions:
   - name: left
     region: {box: {min: [0, 0, 0], max: [0.002, 0.05, 0.02]}}
@@ -189,6 +191,7 @@ TEST(CaseReader, Full2D) {
   EXPECT_DOUBLE_EQ(rock.influence.alpha, 0.5);
   EXPECT_EQ(rock.fracture.kind, FractureSpec::Kind::energy);
   EXPECT_DOUBLE_EQ(rock.fracture.value, 22.9);
+  EXPECT_EQ(rock.fracture.calibration, FractureSpec::Calibration::none);
   EXPECT_EQ(rock.source.line, 10);
   EXPECT_EQ(rock.source.key, "materials.rock");
   const MaterialSpec& steel = s.materials.at("steel");
@@ -212,7 +215,7 @@ TEST(CaseReader, Full2D) {
   const auto& annulus = shape_of<CylinderShape>(ring.region);
   EXPECT_DOUBLE_EQ(annulus.inner_radius, 0.01);
   EXPECT_DOUBLE_EQ(annulus.radius, 0.02);
-  EXPECT_EQ(ring.source.line, 33);
+  EXPECT_EQ(ring.source.line, 34);
 
   ASSERT_EQ(s.precracks.size(), 1u);
   EXPECT_EQ(s.precracks[0].a, Vec3(0, 0.05, 0));
@@ -265,6 +268,10 @@ TEST(CaseReader, Full3D) {
   EXPECT_EQ(glass.influence.kind, InfluenceKind::inverse_distance);
   EXPECT_EQ(glass.fracture.kind, FractureSpec::Kind::toughness);
   EXPECT_DOUBLE_EQ(glass.fracture.value, 0.75e6);
+  EXPECT_EQ(glass.fracture.calibration, FractureSpec::Calibration::lattice);  // the default
+  ASSERT_EQ(s.precracks.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.precracks[1].radius, 0.005);
+  EXPECT_DOUBLE_EQ(s.precracks[1].edge1[1], 1.0);  // the normal, normalised
 
   const RegionPtr& block = s.bodies[0].region;
   ASSERT_TRUE(s.bodies[0].initial_displacement_gradient.has_value());
@@ -280,7 +287,7 @@ TEST(CaseReader, Full3D) {
   EXPECT_DOUBLE_EQ(pipe.axial_min, -0.05);
   EXPECT_TRUE(s.bodies[1].rigid);
 
-  ASSERT_EQ(s.precracks.size(), 1u);
+  ASSERT_EQ(s.precracks.size(), 2u);
   EXPECT_EQ(s.precracks[0].a, Vec3(0, 0.025, 0));
   EXPECT_EQ(s.precracks[0].edge1, Vec3(0.02, 0, 0));
   EXPECT_EQ(s.precracks[0].edge2, Vec3(0, 0, 0.02));
@@ -354,13 +361,13 @@ void expect_same_region(const RegionPtr& a, const RegionPtr& b) {
 auto key_of(const MaterialSpec& m) {
   return std::tuple(m.model, m.density, m.youngs_modulus, m.poisson_ratio, m.bulk_modulus,
                     m.shear_modulus, m.influence.kind, m.influence.alpha, m.fracture.kind,
-                    m.fracture.value);
+                    m.fracture.value, m.fracture.calibration);
 }
 auto key_of(const BodySpec& b) {
   return std::tuple(b.name, b.material, b.rigid, b.initial_velocity,
                     b.initial_displacement_gradient, b.initial_displacement_origin);
 }
-auto key_of(const PrecrackSpec& p) { return std::tuple(p.a, p.b, p.edge1, p.edge2); }
+auto key_of(const PrecrackSpec& p) { return std::tuple(p.a, p.b, p.edge1, p.edge2, p.radius); }
 auto key_of(const BoundarySpec& c) {
   return std::tuple(c.name, c.body, c.fixed[0], c.fixed[1], c.fixed[2], c.velocity[0],
                     c.velocity[1], c.velocity[2], c.body_force, c.ramp_steps, c.no_fail);

@@ -114,6 +114,7 @@ SeparationResult separate(const FractureCase& c, int ligament, double speed_fact
   MaterialSpec& material = spec.materials.at("m");
   material.fracture.kind = FractureSpec::Kind::energy;
   material.fracture.value = kGc;
+  material.fracture.calibration = FractureSpec::Calibration::none;  // the energy argument's s_c
 
   const double length = 2 * kHalfLength * kDx, lateral = width * kDx;
   const double x0 = kHalfLength * kDx, delta = spec.horizon();
@@ -166,7 +167,8 @@ SeparationResult separate(const FractureCase& c, int ligament, double speed_fact
 
   // Pull speed as a fraction of s_c c_P: the opening grows by speed_factor s_c
   // c_P dt (0.6-1 speed_factor s_c dx, depending on the stable step) per step.
-  const MaterialLaw law = make_material_law(material, D, delta, spec.thickness);
+  const MaterialLaw law = make_material_law(material, D, delta, spec.thickness, spec.horizon_factor,
+                                            spec.lattice_angle_deg);
   const double c_p = std::sqrt((law.bulk_modulus + 4.0 / 3.0 * law.shear_modulus) / law.density);
   const double speed = speed_factor * law.critical_stretch * c_p;
   pulled.velocity[0] = speed;

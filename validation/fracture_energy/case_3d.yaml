@@ -32,6 +32,7 @@ materials:
     poisson_ratio: 0.3333333333333333  # LPS away from 1/4, where its dilatation term vanishes
     influence: gaussian
     fracture_energy: 100
+    fracture_calibration: none  # the paper's criterion: this check measures its energy
 bodies:
   - name: block
     material: solid

@@ -34,6 +34,7 @@ materials:
     youngs_modulus: 2.8e9
     poisson_ratio: 0.37
     fracture_toughness: 1.88e6
+    fracture_calibration: none  # the paper's criterion, as measured so far (docs/validation.md)
 bodies:
   - name: specimen
     material: pmma

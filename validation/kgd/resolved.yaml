@@ -12,7 +12,7 @@ dimension: 2
 thickness: 1
 discretization: {spacing: 0.002, horizon: 3}
 materials:
-  pmma: {model: lps, density: 1180, youngs_modulus: 30000000.0, poisson_ratio: 0.37, fracture_toughness: 267000.0}
+  pmma: {model: lps, density: 1180, youngs_modulus: 30000000.0, poisson_ratio: 0.37, fracture_toughness: 267000.0, fracture_calibration: none}
 bodies:
 - name: specimen
   material: pmma

@@ -31,6 +31,10 @@ struct FractureSpec {
   enum class Kind { none, energy, toughness, critical_stretch };
   Kind kind = Kind::none;
   double value = 0;  // G_c [J/m^2], K_IC [Pa sqrt(m)], or s_c [-]
+  // s_c from G_c or K_IC: divided by the lattice ratio beta (crack growth at K_IC) or as
+  // the energy argument gives it (the paper's criterion). No effect on a given s_c.
+  enum class Calibration { lattice, none };
+  Calibration calibration = Calibration::lattice;
 };
 
 struct MaterialSpec {
@@ -66,11 +70,13 @@ struct BodySpec {
 
 struct PrecrackSpec {
   // 2D: a segment from a to b. 3D: a rectangle with corner a and edges edge1, edge2
-  // (the parallelogram a + s e1 + t e2, s,t in [0,1]). No bond crosses it.
+  // (the parallelogram a + s e1 + t e2, s,t in [0,1]), or a disk (below). No bond crosses it.
   Vec3 a = Vec3::Zero();
   Vec3 b = Vec3::Zero();
   Vec3 edge1 = Vec3::Zero();
   Vec3 edge2 = Vec3::Zero();
+  // 3D disk (penny) when radius > 0: centre a, unit normal edge1.
+  double radius = 0;
   SourceRef source;
 };
 

@@ -11,6 +11,7 @@
 #include "perifrac/app/aperture_output.hpp"
 #include "perifrac/app/commands.hpp"
 #include "perifrac/app/front_probes.hpp"
+#include "perifrac/app/fracture_report.hpp"
 #include "perifrac/app/progress.hpp"
 #include "perifrac/app/simulation.hpp"
 #include "perifrac/core/error.hpp"
@@ -324,6 +325,7 @@ void CaseRunner<D>::write_summary(const std::string& status, const std::string& 
     summary["tolerance"] = sim_.spec().time.tolerance;
     summary["converged"] = converged_;
   }
+  summary["materials"] = fracture_json(sim_.laws());
   summary["max_damage"] = sim_.max_damage();
   summary["broken_bonds"] = sim_.broken_bond_halves() / 2;
   if (const auto* contact = sim_.contact())
@@ -408,6 +410,9 @@ int CaseRunner<D>::run(const std::string& resolved_yaml) {
   if (const auto* fluid = sim_.fluid())
     fmt::print(stderr, "perifrac: {} fluid points, fluid dt {:.4g} s\n", fluid->points().size(),
                fluid->time_step());
+  for (const auto& law : sim_.laws())
+    if (law.critical_stretch > 0)
+      fmt::print(stderr, "perifrac: material {}: critical stretch {}\n", law.name, fracture_description(law));
   Progress progress(total, stderr);
   try {
     sim_.initialise();
@@ -481,8 +486,7 @@ int check_dimension(const CaseSpec& spec) {
   if (sim.points().size() > sim.real_points())
     fmt::print("mirror images    {:>10} points (symmetry planes)\n", sim.points().size() - sim.real_points());
   for (const auto& law : sim.laws())
-    fmt::print("material {}: critical stretch {}\n", law.name,
-               law.critical_stretch > 0 ? fmt::format("{:.6g}", law.critical_stretch) : "none (unbreakable)");
+    fmt::print("material {}: critical stretch {}\n", law.name, fracture_description(law));
   if (sim.is_static())
     fmt::print("solver static (adaptive dynamic relaxation): tolerance {:.3g}, at most {} iterations\n",
                spec.time.tolerance, spec.time.max_iterations);

@@ -20,7 +20,8 @@ Simulation<D>::Simulation(const CaseSpec& spec) : spec_(spec), solid_(laws_, D) 
   std::map<std::string, int> material_index;
   for (const auto& [name, material] : spec_.materials) {
     material_index[name] = static_cast<int>(laws_.size());
-    laws_.push_back(make_material_law(material, D, spec_.horizon(), spec_.thickness));
+    laws_.push_back(make_material_law(material, D, spec_.horizon(), spec_.thickness,
+                                     spec_.horizon_factor, spec_.lattice_angle_deg));
   }
   build_points();
   boundaries_.resolve(spec_, body_names_, points_);

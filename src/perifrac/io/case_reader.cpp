@@ -18,6 +18,7 @@
 #include "perifrac/io/case_regions.hpp"
 #include "perifrac/io/case_schema.hpp"
 #include "perifrac/io/case_yaml_util.hpp"
+#include "perifrac/solid/toughness_calibration.hpp"
 
 namespace perifrac {
 
@@ -183,8 +184,34 @@ class Reader {
                                                            : FractureSpec::Kind::critical_stretch;
         mat.fracture.value = get_positive(ctx_, fracture[0]);
       }
+      read_fracture_calibration(m, fracture, mat);
       spec_.materials.emplace(mat.name, std::move(mat));
     }
+  }
+
+  // fracture_calibration (docs/case-file.md, "Fracture"): only where s_c comes from G_c or
+  // K_IC; the lattice ratio must be in the table for this model, influence and lattice.
+  void read_fracture_calibration(const MapView& m, const std::vector<Entry>& fracture,
+                                 MaterialSpec& mat) {
+    const bool from_energy = mat.fracture.kind == FractureSpec::Kind::energy ||
+                             mat.fracture.kind == FractureSpec::Kind::toughness;
+    const auto given = m.get("fracture_calibration");
+    if (given) {
+      if (!from_energy)
+        ctx_.fail(given->key, given->path,
+                  "fracture_calibration applies only with fracture_energy or fracture_toughness "
+                  "(a given critical_stretch is used as it is)");
+      mat.fracture.calibration = get_choice(ctx_, *given, {"lattice", "none"}, "fracture calibration") == 0
+                                     ? FractureSpec::Calibration::lattice
+                                     : FractureSpec::Calibration::none;
+    }
+    if (!from_energy || mat.fracture.calibration != FractureSpec::Calibration::lattice) return;
+    const ToughnessRatio beta = lattice_toughness_ratio(
+        toughness_query(mat, dim_, spec_.horizon_factor, spec_.lattice_angle_deg));
+    if (beta.error.empty()) return;
+    const Entry& where = given ? *given : fracture[0];
+    ctx_.fail(given ? where.value : where.key, where.path,
+              fmt::format("{}; give fracture_calibration: none for the uncalibrated s_c", beta.error));
   }
 
   void read_elastic(const MapView& m, MaterialSpec& mat) {
@@ -349,11 +376,11 @@ class Reader {
     if (!all) return;
     for (const Entry& item : list_items(ctx_, *all)) {
       const MapView m(ctx_, item);
-      const std::vector<Entry> forms = present(m, {"segment", "rectangle"});
+      const std::vector<Entry> forms = present(m, {"segment", "rectangle", "disk"});
       if (forms.empty())
-        ctx_.fail(item.key, item.path, "a precrack needs segment (2D) or rectangle (3D)");
+        ctx_.fail(item.key, item.path, "a precrack needs segment (2D), rectangle or disk (3D)");
       if (forms.size() > 1)
-        ctx_.fail(forms[1].key, forms[1].path, "a precrack is either a segment or a rectangle");
+        ctx_.fail(forms[1].key, forms[1].path, "a precrack is one of segment, rectangle or disk");
       PrecrackSpec crack;
       const Entry& form = forms[0];
       if (leaf_name(form.path) == "segment") {
@@ -367,6 +394,15 @@ class Reader {
         crack.a = get_vector(ctx_, ends[0], 2);
         crack.b = get_vector(ctx_, ends[1], 2);
         if (crack.a == crack.b) ctx_.fail(form.value, form.path, "segment has zero length");
+      } else if (leaf_name(form.path) == "disk") {
+        if (dim_ != 3) ctx_.fail(form.key, form.path, "precrack disk is 3D only; in 2D use segment");
+        const MapView r(ctx_, form);
+        crack.a = get_vector(ctx_, r.require("center"), 3);
+        const Entry normal = r.require("normal");
+        crack.edge1 = get_vector(ctx_, normal, 3);
+        if (crack.edge1.norm() == 0) ctx_.fail(normal.value, normal.path, "normal must be non-zero");
+        crack.edge1.normalize();
+        crack.radius = get_positive(ctx_, r.require("radius"));
       } else {
         if (dim_ != 3)
           ctx_.fail(form.key, form.path, "precrack rectangle is 3D only; in 2D use segment");

@@ -36,7 +36,7 @@ struct SchemaStore {
   SchemaNode material, materials, regions;
   SchemaNode discretization;
   SchemaNode body, bodies;
-  SchemaNode rectangle, precrack, precracks;
+  SchemaNode rectangle, disk, precrack, precracks;
   SchemaNode components, face_pressure, boundary, boundaries;
   SchemaNode aperture, apertures;
   SchemaNode probe, probes;
@@ -67,7 +67,7 @@ struct SchemaStore {
                        {"bulk_modulus", v}, {"shear_modulus", v}, {"influence", v},
                        {"influence_alpha", v}, {"fracture_energy", v},
                        {"fracture_toughness", v}, {"critical_stretch", v},
-                       {"stabilization", v}});
+                       {"fracture_calibration", v}, {"stabilization", v}});
     materials = collection(SchemaNode::Kind::dict, &material, "a map of material name to material");
     regions = collection(SchemaNode::Kind::dict, &region, "a map of region name to region");
     discretization = map_of({{"spacing", v}, {"horizon", v}, {"lattice_angle", v},
@@ -79,7 +79,8 @@ struct SchemaStore {
     bodies = collection(SchemaNode::Kind::list, &body, "a list of bodies");
 
     rectangle = map_of({{"corner", v}, {"edge1", v}, {"edge2", v}});
-    precrack = map_of({{"segment", v}, {"rectangle", &rectangle}});
+    disk = map_of({{"center", v}, {"normal", v}, {"radius", v}});
+    precrack = map_of({{"segment", v}, {"rectangle", &rectangle}, {"disk", &disk}});
     precrack.noun = "precrack type";
     precracks = collection(SchemaNode::Kind::list, &precrack, "a list of precracks");
 

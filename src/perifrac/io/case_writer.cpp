@@ -12,6 +12,7 @@
 #include "perifrac/io/case_reader_static.hpp"
 #include "perifrac/io/case_regions.hpp"
 #include "perifrac/io/case_yaml_util.hpp"
+#include "perifrac/solid/material_law.hpp"
 
 namespace perifrac {
 
@@ -97,8 +98,18 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
       put(out, "    influence_alpha: {}", num(m.influence.alpha));
     if (m.model == SolidModel::correspondence)
       put(out, "    stabilization: {}", num(m.stabilization));
-    if (const char* key = fracture_key(m.fracture.kind))
+    if (const char* key = fracture_key(m.fracture.kind)) {
       put(out, "    {}: {}", key, num(m.fracture.value));
+      if (m.fracture.kind == FractureSpec::Kind::energy || m.fracture.kind == FractureSpec::Kind::toughness) {
+        put(out, "    fracture_calibration: {}",
+            m.fracture.calibration == FractureSpec::Calibration::lattice ? "lattice" : "none");
+        // What the criterion comes to (reported, not read back).
+        const MaterialLaw law = make_material_law(m, dim, spec.horizon(), spec.thickness,
+                                                  spec.horizon_factor, spec.lattice_angle_deg);
+        put(out, "    # derived: critical stretch {} (energy argument {}, lattice ratio {})",
+            num(law.critical_stretch), num(law.critical_stretch_raw), num(law.toughness_ratio));
+      }
+    }
     else
       put(out, "    # no fracture criterion: bonds never break");
   }
@@ -125,6 +136,8 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
   for (const PrecrackSpec& p : spec.precracks) {
     if (dim == 2)
       put(out, "  - segment: [{}, {}]", vec(p.a), vec(p.b));
+    else if (p.radius > 0)
+      put(out, "  - disk: {{center: {}, normal: {}, radius: {}}}", vec(p.a), vec(p.edge1), num(p.radius));
     else
       put(out, "  - rectangle: {{corner: {}, edge1: {}, edge2: {}}}", vec(p.a), vec(p.edge1),
            vec(p.edge2));

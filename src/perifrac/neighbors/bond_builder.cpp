@@ -98,6 +98,14 @@ double precrack_cut_share(const Vec3& p, const Vec3& q, const PrecrackSpec& crac
     if (t < lo || t > hi) return 0.0;
     return on_end(t) ? 0.5 : 1.0;
   }
+  if (crack.radius > 0) {  // a disk: cut inside the rim, by half on it
+    const double sp = crack.edge1.dot(p - crack.a);
+    const double sq = crack.edge1.dot(q - crack.a);
+    if (!(sp * sq < 0)) return 0.0;
+    const double r = (p + (q - p) * (sp / (sp - sq)) - crack.a).norm() / crack.radius;
+    if (r > hi) return 0.0;
+    return std::abs(r - 1) <= kCrackEndTolerance ? 0.5 : 1.0;
+  }
   const Vec3 normal = crack.edge1.cross(crack.edge2);
   const double sp = normal.dot(p - crack.a);
   const double sq = normal.dot(q - crack.a);

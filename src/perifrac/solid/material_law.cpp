@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 #include <vector>
+
+#include "perifrac/solid/toughness_calibration.hpp"
 
 namespace perifrac {
 
@@ -16,8 +19,20 @@ double shell_measure(double r, int dimension, double thickness) {
 }
 }  // namespace
 
+ToughnessQuery toughness_query(const MaterialSpec& spec, int dimension, double horizon_factor,
+                               double lattice_angle_deg) {
+  ToughnessQuery q;
+  q.model = spec.model;
+  q.dimension = dimension;
+  q.influence = spec.influence.kind;
+  q.influence_alpha = spec.influence.alpha;
+  q.horizon_factor = horizon_factor;
+  q.lattice_angle_deg = dimension == 2 ? lattice_angle_deg : 0.0;
+  return q;
+}
+
 MaterialLaw make_material_law(const MaterialSpec& spec, int dimension, double horizon,
-                              double thickness) {
+                              double thickness, double horizon_factor, double lattice_angle_deg) {
   MaterialLaw law;
   law.name = spec.name;
   law.model = spec.model;
@@ -74,6 +89,15 @@ MaterialLaw make_material_law(const MaterialSpec& spec, int dimension, double ho
   }
   if (law.fracture_energy > 0)
     law.critical_stretch = critical_stretch_from_energy(law, dimension, horizon, law.fracture_energy);
+  law.critical_stretch_raw = law.critical_stretch;
+  if (law.fracture_energy > 0 && spec.fracture.calibration == FractureSpec::Calibration::lattice) {
+    const ToughnessRatio beta = lattice_toughness_ratio(
+        toughness_query(spec, dimension, horizon_factor, lattice_angle_deg));
+    if (!beta.error.empty()) throw std::invalid_argument(beta.error);
+    law.toughness_ratio = beta.ratio;
+    law.toughness_calibrated = true;
+    law.critical_stretch = law.critical_stretch_raw / beta.ratio;
+  }
   return law;
 }
 

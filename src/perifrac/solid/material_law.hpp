@@ -30,7 +30,12 @@ struct MaterialLaw {
   double pmb_c = 0;
   double weighted_volume_continuum = 0;  // m of a full horizon (for the stretch calibration)
   double fracture_energy = 0;            // G_c, 0 when given as s_c or unbreakable
-  double critical_stretch = 0;           // s_c; <= 0 means bonds never break
+  double critical_stretch = 0;           // s_c in use; <= 0 means bonds never break
+  // The energy argument's s_c and the lattice ratio beta it was divided by
+  // (fracture_calibration: lattice; beta = 1 otherwise). critical_stretch = raw / beta.
+  double critical_stretch_raw = 0;
+  double toughness_ratio = 1;
+  bool toughness_calibrated = false;
   // Correspondence: the classical stress law and the coefficient G_s of the
   // zero-energy-mode control (docs/models.md, "Correspondence").
   StressLaw stress_law;
@@ -38,8 +43,11 @@ struct MaterialLaw {
 };
 
 // dimension 2 = plane strain with the given thickness (volumes are area x thickness).
+// horizon_factor (delta / dx) and lattice_angle_deg select the lattice calibration of s_c.
+// Throws std::invalid_argument for a calibration outside the table (the reader rejects
+// such a case first, with its place in the file).
 MaterialLaw make_material_law(const MaterialSpec& spec, int dimension, double horizon,
-                              double thickness);
+                              double thickness, double horizon_factor, double lattice_angle_deg);
 
 // Critical stretch from a fracture energy by the energy argument: the work to
 // break every bond crossing a unit area at stretch s_c equals G_c (see docs/models.md).

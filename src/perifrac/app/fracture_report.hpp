@@ -1,0 +1,37 @@
+#pragma once
+// What the fracture criterion of each material is, for `check`, the run log and
+// summary.json: s_c in use, the energy argument's s_c and the lattice ratio beta.
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "perifrac/solid/material_law.hpp"
+
+namespace perifrac {
+
+inline std::string fracture_description(const MaterialLaw& law) {
+  if (law.critical_stretch <= 0) return "none (unbreakable)";
+  if (law.fracture_energy <= 0) return fmt::format("{:.6g} (given)", law.critical_stretch);
+  if (!law.toughness_calibrated)
+    return fmt::format("{:.6g} from G_c {:.6g} J/m^2 (fracture_calibration: none)",
+                       law.critical_stretch, law.fracture_energy);
+  return fmt::format("{:.6g} = {:.6g} from G_c {:.6g} J/m^2 / lattice ratio {:.4g} "
+                     "(fracture_calibration: lattice)",
+                     law.critical_stretch, law.critical_stretch_raw, law.fracture_energy,
+                     law.toughness_ratio);
+}
+
+inline nlohmann::json fracture_json(const std::vector<MaterialLaw>& laws) {
+  nlohmann::json all = nlohmann::json::object();
+  for (const MaterialLaw& law : laws)
+    all[law.name] = {{"critical_stretch", law.critical_stretch},
+                     {"critical_stretch_raw", law.critical_stretch_raw},
+                     {"toughness_ratio", law.toughness_ratio},
+                     {"fracture_energy", law.fracture_energy},
+                     {"fracture_calibration", law.toughness_calibrated ? "lattice" : "none"}};
+  return all;
+}
+
+}  // namespace perifrac

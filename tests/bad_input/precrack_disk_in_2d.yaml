@@ -1,0 +1,17 @@
+# expect: 15 precracks.0.disk
+dimension: 2
+discretization:
+  spacing: 0.001
+materials:
+  rock:
+    density: 2500
+    youngs_modulus: 1e10
+    poisson_ratio: 0.2
+bodies:
+  - name: plate
+    material: rock
+    region: {box: {min: [0, 0], max: [0.1, 0.1]}}
+precracks:
+  - disk: {center: [0.05, 0.05, 0], normal: [0, 1, 0], radius: 0.01}
+time:
+  steps: 10
