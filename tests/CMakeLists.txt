@@ -25,3 +25,10 @@ add_test(NAME vtu_opens_in_vtk
                  $<TARGET_FILE:perifrac> ${CMAKE_SOURCE_DIR}/examples/plate_tension.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/vtu_check)
 set_tests_properties(vtu_opens_in_vtk PROPERTIES LABELS output ENVIRONMENT OMP_NUM_THREADS=1)
+
+# The lattice calibration end to end (validation/crack_onset/measure_ratio.py): one calibrated
+# strip of the table's rig must grow within 5 % of K_IC (about 10 s).
+add_test(NAME crack_onset_strip_calibrated
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/validation/crack_onset/measure_ratio.py --self-test
+                 --perifrac $<TARGET_FILE:perifrac> --out ${CMAKE_CURRENT_BINARY_DIR}/crack_onset_strip)
+set_tests_properties(crack_onset_strip_calibrated PROPERTIES LABELS verification ENVIRONMENT OMP_NUM_THREADS=1)

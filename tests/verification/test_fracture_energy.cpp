@@ -88,12 +88,6 @@ struct SeparationResult {
   bool separated = false;
 };
 
-const char* influence_name(InfluenceKind kind) {
-  return kind == InfluenceKind::gaussian   ? "gaussian"
-         : kind == InfluenceKind::constant ? "constant"
-                                           : "inverse_distance";
-}
-
 constexpr double kGc = 100.0;  // J/m^2
 constexpr double kDx = 1e-3;
 // Lower notch depth in cells (> 3 + 0.87, the reach of a family); the upper

@@ -19,7 +19,7 @@ struct PatchCase {
   double angle_deg;  // lattice rotation (2D)
 };
 
-std::string influence_name(InfluenceKind k) {
+std::string influence_label(InfluenceKind k) {
   return k == InfluenceKind::gaussian ? "gaussian" : k == InfluenceKind::constant ? "constant" : "inv_r";
 }
 
@@ -45,7 +45,7 @@ TEST_P(LpsPatch, HomogeneousDeformations) {
     const PatchResult r = c.dimension == 2 ? patch<2>(c, d) : patch<3>(c, d);
     ASSERT_GT(r.interior, 0);
     std::printf("  %dD %-8s nu=%.2f angle=%2.0f %-14s interior %5ld  |f|/scale %.2e  theta err/strain %.2e  energy %.5f  dev %.4f\n",
-                c.dimension, influence_name(c.influence).c_str(), c.nu, c.angle_deg, name_of(d), r.interior,
+                c.dimension, influence_label(c.influence).c_str(), c.nu, c.angle_deg, name_of(d), r.interior,
                 r.max_force_ratio, r.max_dilatation_error, r.energy_ratio, r.deviatoric_ratio);
     // Interior force density vanishes to round-off (the scale is E strain / dx).
     EXPECT_LT(r.max_force_ratio, 1e-7);
@@ -77,7 +77,7 @@ INSTANTIATE_TEST_SUITE_P(All, LpsPatch, ::testing::ValuesIn(lps_cases()),
                          [](const auto& param_info) {
                            const PatchCase& c = param_info.param;
                            return fmt::format("d{}_{}_nu{:02.0f}_angle{:.0f}", c.dimension,
-                                              influence_name(c.influence), c.nu * 100, c.angle_deg);
+                                              influence_label(c.influence), c.nu * 100, c.angle_deg);
                          });
 
 // The deviatoric lattice error shrinks as the horizon spans more spacings.
@@ -92,7 +92,7 @@ TEST_P(LpsLatticeConvergence, ErrorFallsWithHorizon) {
       const PatchResult r = c.dimension == 2 ? patch<2>(c, d, horizon) : patch<3>(c, d, horizon);
       const double error = std::abs(r.deviatoric_ratio - 1.0);
       std::printf("  %dD %s %s delta=%.0fdx: deviatoric ratio %.4f\n", c.dimension,
-                  influence_name(c.influence).c_str(), name_of(d), horizon, r.deviatoric_ratio);
+                  influence_label(c.influence).c_str(), name_of(d), horizon, r.deviatoric_ratio);
       EXPECT_LT(error, previous) << "at delta = " << horizon << " dx";
       previous = error;
     }
@@ -105,7 +105,7 @@ INSTANTIATE_TEST_SUITE_P(All, LpsLatticeConvergence,
                                            PatchCase{3, InfluenceKind::gaussian, 0.25, 0.0}),
                          [](const auto& param_info) {
                            return fmt::format("d{}_{}", param_info.param.dimension,
-                                              influence_name(param_info.param.influence));
+                                              influence_label(param_info.param.influence));
                          });
 
 // PMB has a fixed Poisson ratio of 1/4 (3D and plane strain): there it matches
@@ -131,7 +131,7 @@ TEST_P(PmbPatch, MatchesAtFixedPoissonRatio) {
     const PatchResult r = c.dimension == 2 ? pmb_patch<2>(c, d, 3.0) : pmb_patch<3>(c, d, 3.0);
     ASSERT_GT(r.interior, 0);
     std::printf("  PMB %dD %s angle %.0f %s: energy ratio %.4f, |f|/scale %.2e\n", c.dimension,
-                influence_name(c.influence).c_str(), c.angle_deg, name_of(d), r.energy_ratio,
+                influence_label(c.influence).c_str(), c.angle_deg, name_of(d), r.energy_ratio,
                 r.max_force_ratio);
     EXPECT_LT(r.max_force_ratio, 1e-7);
     EXPECT_NEAR(r.energy_ratio, 1.0, gaussian ? 0.30 : 0.06) << "energy ratio " << r.energy_ratio;
@@ -153,7 +153,7 @@ INSTANTIATE_TEST_SUITE_P(All, PmbPatch,
                                            PatchCase{3, InfluenceKind::inverse_distance, 0.25, 0.0}),
                          [](const auto& param_info) {
                            return fmt::format("d{}_{}_angle{:.0f}", param_info.param.dimension,
-                                              influence_name(param_info.param.influence), param_info.param.angle_deg);
+                                              influence_label(param_info.param.influence), param_info.param.angle_deg);
                          });
 
 }  // namespace

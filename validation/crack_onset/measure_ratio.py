@@ -4,7 +4,8 @@ stretch (strip.py) for every model, dimension, influence function, m = delta/dx 
 lattice angle, and regenerates the table the calibrated criterion uses.
 
 usage: measure_ratio.py [--only TEXT ...] [--jobs N] [--out DIR] [--perifrac PATH]
-                        [--spacings | --calibrated] [--write-table] [--markdown]
+                        [--spacings | --calibrated | --self-test] [--write-table] [--markdown]
+                        [--plot PNG]
 
 Writes ratio_table.csv beside this file (one row per combination: beta at one horizon of
 advance, and beside it at the first broken bond, at 2 dx and at 4 horizons of advance,
@@ -51,10 +52,11 @@ def combinations():
 
 
 def spacing_study():
+    # The strip 36 mm high in every run (6 horizons at dx = 2 mm); 3D at two spacings only
+    # (a 3D strip at dx = 1 mm and 12 horizons is 26,000 points x 4,000 steps).
     for dim in (2, 3):
-        for dx, horizons in ((2e-3, 6.0), (1e-3, 12.0), (0.5e-3, 24.0)):
-            if dim == 3 and dx < 1e-3:
-                continue
+        for dx, horizons in (((2e-3, 6.0), (1e-3, 12.0), (0.5e-3, 24.0)) if dim == 2 else
+                             ((2e-3, 6.0), (1.5e-3, 8.0))):
             yield {"model": "lps", "dim": dim, "influence": "gaussian", "m": 3, "angle": 0.0, "dx": dx,
                    "height_horizons": horizons}
 
@@ -147,8 +149,19 @@ def main() -> int:
     ap.add_argument("--calibrated", action="store_true")
     ap.add_argument("--markdown", action="store_true", help="print the CSV as a markdown table")
     ap.add_argument("--plot", type=Path, help="draw beta against m from ratio_table.csv into this PNG")
+    ap.add_argument("--self-test", action="store_true",
+                    help="one calibrated strip (2D LPS, Gaussian, m = 3, 0 deg): exit 0 if it grows "
+                         "within 5 %% of K_IC (the table is applied and the onset scales with s_c)")
     ap.add_argument("--write-table", action="store_true", help="only regenerate the C++ table from the CSV")
     args = ap.parse_args()
+    if args.self_test:
+        c = {"model": "lps", "dim": 2, "influence": "gaussian", "m": 3, "angle": 0.0, "dx": 1e-3,
+             "calibration": "lattice"}
+        r = measure(c, args.out, args.perifrac)
+        beta = float(r.get("beta", float("nan")))
+        ok = abs(beta - 1) <= 0.05
+        print(f"calibrated strip: K at growth / K_IC = {beta:.3f}  [within 0.05 of 1]  {'pass' if ok else 'FAIL'}")
+        return 0 if ok else 1
     csv_path = HERE / ("ratio_spacings.csv" if args.spacings else
                        "ratio_calibrated.csv" if args.calibrated else "ratio_table.csv")
     if args.plot:

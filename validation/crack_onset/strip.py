@@ -4,7 +4,7 @@ A strip of height H between two grips (layers one horizon thick whose points are
 y and free to slide in x, so that far ahead the strip is in uniaxial stress with no stress
 along the crack: T-stress zero),
 a straight precrack along its middle from the free end x = 0 to x = l0, and a long
-uncracked ligament ahead. Far ahead of the tip the strip is in uniaxial strain, far behind
+uncracked ligament ahead. Far ahead of the tip the strip is in uniaxial stress, far behind
 it is stress-free, so a tip advance da releases G da with G the strain energy per unit
 length far ahead minus that far behind, whatever the crack length: the crack grows at the
 same driving force all the way (a steady state; Rice 1968's strip, e.g. Freund, Dynamic
@@ -194,7 +194,7 @@ def evaluate(out: Path, info: dict) -> dict:
     dissipated = s["external_work"] - s["strain_energy"] - s["kinetic_energy"]
 
     # The band energies carry the waves of the released pre-strain (a few per cent of G).
-    # Quasi-statically the far field is uniaxial strain growing linearly in time, so
+    # Quasi-statically the far field is uniaxial stress growing linearly in time, so
     # sqrt(G) is linear in t: fit it over the frames before the tip moves (after the first
     # tenth of the ramp) and read G from the fit.
     moved = np.nonzero(advance >= 2 * dx)[0]

@@ -22,6 +22,25 @@ struct SourceRef {  // where a value came from in the case file
 enum class SolidModel { lps, pmb, correspondence };
 enum class InfluenceKind { gaussian, constant, inverse_distance };
 
+// The case-file names of the model and influence choices (writer and messages).
+inline const char* model_name(SolidModel m) {
+  switch (m) {
+    case SolidModel::lps: return "lps";
+    case SolidModel::pmb: return "pmb";
+    case SolidModel::correspondence: return "correspondence";
+  }
+  return "lps";
+}
+
+inline const char* influence_name(InfluenceKind k) {
+  switch (k) {
+    case InfluenceKind::gaussian: return "gaussian";
+    case InfluenceKind::constant: return "constant";
+    case InfluenceKind::inverse_distance: return "inverse_distance";
+  }
+  return "gaussian";
+}
+
 struct InfluenceSpec {
   InfluenceKind kind = InfluenceKind::gaussian;
   double alpha = 0.4;  // Gaussian width as a fraction of the horizon

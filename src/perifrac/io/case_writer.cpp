@@ -25,24 +25,6 @@ std::string region_text(const RegionPtr& region, int dimension, const std::strin
   return region_yaml(*region, dimension);
 }
 
-const char* model_name(SolidModel m) {
-  switch (m) {
-    case SolidModel::lps: return "lps";
-    case SolidModel::pmb: return "pmb";
-    case SolidModel::correspondence: return "correspondence";
-  }
-  return "lps";
-}
-
-const char* influence_name(InfluenceKind k) {
-  switch (k) {
-    case InfluenceKind::gaussian: return "gaussian";
-    case InfluenceKind::constant: return "constant";
-    case InfluenceKind::inverse_distance: return "inverse_distance";
-  }
-  return "gaussian";
-}
-
 const char* fracture_key(FractureSpec::Kind k) {
   switch (k) {
     case FractureSpec::Kind::energy: return "fracture_energy";

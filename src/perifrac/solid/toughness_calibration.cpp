@@ -13,24 +13,6 @@ namespace {
 constexpr double kMeasuredGaussianAlpha = 0.4;
 constexpr double kTolerance = 1e-9;
 
-const char* model_label(SolidModel m) {
-  switch (m) {
-    case SolidModel::lps: return "lps";
-    case SolidModel::pmb: return "pmb";
-    case SolidModel::correspondence: return "correspondence";
-  }
-  return "?";
-}
-
-const char* influence_label(InfluenceKind k) {
-  switch (k) {
-    case InfluenceKind::gaussian: return "gaussian";
-    case InfluenceKind::constant: return "constant";
-    case InfluenceKind::inverse_distance: return "inverse_distance";
-  }
-  return "?";
-}
-
 // Lattice angle folded onto [0, 45] degrees: a square lattice repeats every 90 degrees
 // and is mirror-symmetric about its diagonal.
 double folded_angle(double degrees) {
@@ -66,8 +48,8 @@ std::string range_text(const std::map<double, double>& points) {
 ToughnessRatio lattice_toughness_ratio(const ToughnessQuery& q) {
   ToughnessRatio result;
   const std::string combination =
-      fmt::format("model {}, {}D, influence {}", model_label(q.model), q.dimension,
-                  influence_label(q.influence));
+      fmt::format("model {}, {}D, influence {}", model_name(q.model), q.dimension,
+                  influence_name(q.influence));
   if (q.influence == InfluenceKind::gaussian &&
       std::abs(q.influence_alpha - kMeasuredGaussianAlpha) > kTolerance) {
     result.error = fmt::format(
