@@ -14,11 +14,11 @@
 #include "perifrac/io/case_elastic.hpp"
 #include "perifrac/io/case_reader_contact.hpp"
 #include "perifrac/io/case_reader_fluid.hpp"
+#include "perifrac/io/case_reader_fracture.hpp"
 #include "perifrac/io/case_reader_static.hpp"
 #include "perifrac/io/case_regions.hpp"
 #include "perifrac/io/case_schema.hpp"
 #include "perifrac/io/case_yaml_util.hpp"
-#include "perifrac/solid/toughness_calibration.hpp"
 
 namespace perifrac {
 
@@ -184,34 +184,9 @@ class Reader {
                                                            : FractureSpec::Kind::critical_stretch;
         mat.fracture.value = get_positive(ctx_, fracture[0]);
       }
-      read_fracture_calibration(m, fracture, mat);
+      read_fracture_calibration(ctx_, m, fracture, spec_, mat);
       spec_.materials.emplace(mat.name, std::move(mat));
     }
-  }
-
-  // fracture_calibration (docs/case-file.md, "Fracture"): only where s_c comes from G_c or
-  // K_IC; the lattice ratio must be in the table for this model, influence and lattice.
-  void read_fracture_calibration(const MapView& m, const std::vector<Entry>& fracture,
-                                 MaterialSpec& mat) {
-    const bool from_energy = mat.fracture.kind == FractureSpec::Kind::energy ||
-                             mat.fracture.kind == FractureSpec::Kind::toughness;
-    const auto given = m.get("fracture_calibration");
-    if (given) {
-      if (!from_energy)
-        ctx_.fail(given->key, given->path,
-                  "fracture_calibration applies only with fracture_energy or fracture_toughness "
-                  "(a given critical_stretch is used as it is)");
-      mat.fracture.calibration = get_choice(ctx_, *given, {"lattice", "none"}, "fracture calibration") == 0
-                                     ? FractureSpec::Calibration::lattice
-                                     : FractureSpec::Calibration::none;
-    }
-    if (!from_energy || mat.fracture.calibration != FractureSpec::Calibration::lattice) return;
-    const ToughnessRatio beta = lattice_toughness_ratio(
-        toughness_query(mat, dim_, spec_.horizon_factor, spec_.lattice_angle_deg));
-    if (beta.error.empty()) return;
-    const Entry& where = given ? *given : fracture[0];
-    ctx_.fail(given ? where.value : where.key, where.path,
-              fmt::format("{}; give fracture_calibration: none for the uncalibrated s_c", beta.error));
   }
 
   void read_elastic(const MapView& m, MaterialSpec& mat) {

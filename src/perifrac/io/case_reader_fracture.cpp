@@ -1,0 +1,34 @@
+#include "perifrac/io/case_reader_fracture.hpp"
+
+#include <fmt/format.h>
+
+#include "perifrac/solid/toughness_calibration.hpp"
+
+namespace perifrac::case_detail {
+
+void read_fracture_calibration(const CaseContext& ctx, const MapView& m,
+                               const std::vector<Entry>& fracture, const CaseSpec& spec,
+                               MaterialSpec& mat) {
+  const bool from_energy = mat.fracture.kind == FractureSpec::Kind::energy ||
+                           mat.fracture.kind == FractureSpec::Kind::toughness;
+  const auto given = m.get("fracture_calibration");
+  if (given) {
+    if (!from_energy)
+      ctx.fail(given->key, given->path,
+               "fracture_calibration applies only with fracture_energy or fracture_toughness "
+               "(a given critical_stretch is used as it is)");
+    mat.fracture.calibration =
+        get_choice(ctx, *given, {"lattice", "none"}, "fracture calibration") == 0
+            ? FractureSpec::Calibration::lattice
+            : FractureSpec::Calibration::none;
+  }
+  if (!from_energy || mat.fracture.calibration != FractureSpec::Calibration::lattice) return;
+  const ToughnessRatio beta = lattice_toughness_ratio(
+      toughness_query(mat, spec.dimension, spec.horizon_factor, spec.lattice_angle_deg));
+  if (beta.error.empty()) return;
+  const Entry& where = given ? *given : fracture[0];
+  ctx.fail(given ? where.value : where.key, where.path,
+           fmt::format("{}; give fracture_calibration: none for the uncalibrated s_c", beta.error));
+}
+
+}  // namespace perifrac::case_detail
