@@ -590,6 +590,51 @@ TEST(CaseOverrides, ErrorsNameTheOverride) {
             "--set: error: spacing must be > 0, got -1 (key: discretization.spacing)");
 }
 
+TEST(CaseOverrides, StepsAndEndTimeReplaceEachOther) {
+  // A case takes exactly one of steps and end_time; --set of one replaces the other.
+  const CaseSpec by_time = read(kMinimal, {"time.end_time=2e-3"});
+  EXPECT_FALSE(by_time.time.steps.has_value());
+  EXPECT_DOUBLE_EQ(*by_time.time.end_time, 2e-3);
+  const std::string timed = std::string(kMinimal).replace(std::string(kMinimal).find("{steps: 1}"),
+                                                          10, "{end_time: 1e-3}");
+  const CaseSpec by_steps = read(timed, {"time.steps=7"});
+  EXPECT_EQ(*by_steps.time.steps, 7);
+  EXPECT_FALSE(by_steps.time.end_time.has_value());
+}
+
+TEST(CaseOverrides, UnsetRemovesAKeySoItsDefaultApplies) {
+  const CaseSpec s = read_case_text(kCase2D, "case.yaml", {}, {"materials.rock.influence_alpha"});
+  EXPECT_DOUBLE_EQ(s.materials.at("rock").influence.alpha, 0.4);
+  // Unset first, then set: the --set wins.
+  const CaseSpec both = read_case_text(kCase2D, "case.yaml", {"materials.rock.density=2700"},
+                                       {"materials.rock.density"});
+  EXPECT_DOUBLE_EQ(both.materials.at("rock").density, 2700);
+  // Unsetting a required key is the reader's "missing required key".
+  try {
+    read_case_text(kMinimal, "case.yaml", {}, {"time"});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("time"), std::string::npos) << e.what();
+  }
+  struct Bad {
+    std::string path, message;
+  };
+  const Bad cases[] = {{"materials.rock.densty", "did you mean 'density'?"},
+                       {"materials.steel.influence_alpha", "not in the case file"},
+                       {"bodies.0", "not an element of a list"}};
+  for (const Bad& bad : cases) {
+    SCOPED_TRACE(bad.path);
+    try {
+      read_case_text(kCase2D, "case.yaml", {}, {bad.path});
+      FAIL() << "no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "--unset");
+      EXPECT_EQ(e.key(), bad.path);
+      EXPECT_NE(std::string(e.what()).find(bad.message), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(CaseErrors, MessageFormatAndPosition) {
   const InputError e = read_error(std::string(kMinimal) + "damping: -1\n");
   EXPECT_EQ(std::string(e.what()), "case.yaml:6:10: error: damping must be >= 0, got -1 (key: damping)");

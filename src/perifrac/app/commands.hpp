@@ -10,7 +10,8 @@ namespace perifrac {
 struct RunOptions {
   std::string case_path;
   std::string output_dir;  // empty: beside the case, named after it
-  std::vector<std::string> overrides;
+  std::vector<std::string> overrides;  // --set key.path=value
+  std::vector<std::string> unsets;     // --unset key.path (applied before the --set)
   int threads = 0;  // 0: OpenMP default
 };
 

@@ -14,6 +14,10 @@ int main(int argc, char** argv) {
     command->add_option("--set", options.overrides, "override a case value: key.path=value")
         ->expected(1)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    command->add_option("--unset", options.unsets,
+                        "remove a key of the case (its default applies): key.path")
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     command->add_option("--threads", options.threads, "OpenMP threads (default: all cores)")
         ->check(CLI::PositiveNumber);
   };

@@ -507,7 +507,7 @@ template <typename Body>
 int with_error_handling(const RunOptions& options, Body&& body) {
   try {
     if (options.threads > 0) omp_set_num_threads(options.threads);
-    const CaseSpec spec = read_case(options.case_path, options.overrides);
+    const CaseSpec spec = read_case(options.case_path, options.overrides, options.unsets);
     return body(spec);
   } catch (const InputError& error) {
     fmt::print(stderr, "{}\n", error.what());

@@ -611,7 +611,8 @@ class Reader {
 }  // namespace
 
 CaseSpec read_case_text(const std::string& text, const std::string& name,
-                        const std::vector<std::string>& overrides) {
+                        const std::vector<std::string>& overrides,
+                        const std::vector<std::string>& unsets) {
   CaseContext ctx(name);
   std::vector<YAML::Node> docs;
   try {
@@ -625,6 +626,7 @@ CaseSpec read_case_text(const std::string& text, const std::string& name,
   YAML::Node root = docs[0];
   if (!root.IsMap())
     ctx.fail(root, "", "expected a map of top-level keys (dimension, discretization, ...)");
+  for (const std::string& path : unsets) apply_unset(root, path);  // before the sets
   for (const std::string& assignment : overrides) apply_override(ctx, root, assignment);
   const Entry top{root, root, ""};
   try {
@@ -637,7 +639,8 @@ CaseSpec read_case_text(const std::string& text, const std::string& name,
   }
 }
 
-CaseSpec read_case(const std::string& path, const std::vector<std::string>& overrides) {
+CaseSpec read_case(const std::string& path, const std::vector<std::string>& overrides,
+                   const std::vector<std::string>& unsets) {
   // A directory opens as a stream on Linux and then fails to read: rule it out first.
   std::error_code ec;
   std::ifstream in;
@@ -645,7 +648,7 @@ CaseSpec read_case(const std::string& path, const std::vector<std::string>& over
   if (!in.is_open()) throw InputError(path, 0, 0, "", "cannot open");
   std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   if (in.bad()) throw InputError(path, 0, 0, "", "cannot open");
-  return read_case_text(text, path, overrides);
+  return read_case_text(text, path, overrides, unsets);
 }
 
 }  // namespace perifrac

@@ -173,8 +173,9 @@ void check_node(const CaseContext& ctx, const Entry& e, const SchemaNode& schema
   }
 }
 
-[[noreturn]] void override_error(const std::string& path, const std::string& what) {
-  throw InputError("--set", 0, 0, path, what);
+[[noreturn]] void override_error(const std::string& path, const std::string& what,
+                                 const char* flag = "--set") {
+  throw InputError(flag, 0, 0, path, what);
 }
 
 std::optional<std::size_t> parse_index(std::string_view text) {
@@ -205,14 +206,15 @@ const SchemaNode& case_schema() {
 
 void check_tree(const CaseContext& ctx, const Entry& root) { check_node(ctx, root, case_schema()); }
 
-void apply_override(CaseContext& ctx, YAML::Node& root, const std::string& assignment) {
-  const std::size_t eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    override_error(assignment, fmt::format("expected KEY=VALUE, got '{}'", assignment));
-  const std::string path = assignment.substr(0, eq);
-  const std::string text = assignment.substr(eq + 1);
+namespace {
 
-  // Split and check the path against the schema before touching the tree.
+struct CheckedPath {
+  std::vector<std::string> parts;
+  std::vector<bool> is_index;  // per part: does it index a list?
+};
+
+// Splits a key path and checks it against the schema before anything touches the tree.
+CheckedPath check_path(const std::string& path, const char* flag) {
   std::vector<std::string> parts;
   for (std::size_t start = 0;;) {
     const std::size_t dot = path.find('.', start);
@@ -225,15 +227,15 @@ void apply_override(CaseContext& ctx, YAML::Node& root, const std::string& assig
   std::string walked;
   for (const std::string& part : parts) {
     is_index.push_back(schema->kind == SchemaNode::Kind::list);
-    if (part.empty()) override_error(path, "empty element in key path");
+    if (part.empty()) override_error(path, "empty element in key path", flag);
     const std::string here = child_path(walked, part);
     switch (schema->kind) {
       case SchemaNode::Kind::leaf:
-        override_error(path, fmt::format("'{}' takes a value and has no key '{}'", walked, part));
+        override_error(path, fmt::format("'{}' takes a value and has no key '{}'", walked, part), flag);
       case SchemaNode::Kind::list:
         if (!parse_index(part))
           override_error(path, fmt::format("'{}' is a list: expected a numeric index, got '{}'",
-                                           walked, part));
+                                           walked, part), flag);
         schema = schema->element;
         break;
       case SchemaNode::Kind::dict: schema = schema->element; break;
@@ -243,7 +245,7 @@ void apply_override(CaseContext& ctx, YAML::Node& root, const std::string& assig
           const std::vector<std::string> names = schema->key_names();
           std::string hint = suggestion(part, names);
           if (hint.empty()) hint = fmt::format(" (allowed: {})", join(names, ", "));
-          override_error(path, fmt::format("unknown {} '{}'{}", schema->noun, part, hint));
+          override_error(path, fmt::format("unknown {} '{}'{}", schema->noun, part, hint), flag);
         }
         schema = child;
         break;
@@ -251,6 +253,42 @@ void apply_override(CaseContext& ctx, YAML::Node& root, const std::string& assig
     }
     walked = here;
   }
+  return {parts, is_index};
+}
+
+}  // namespace
+
+void apply_unset(YAML::Node& root, const std::string& path) {
+  const CheckedPath checked = check_path(path, "--unset");
+  YAML::Node cur;
+  cur.reset(root);
+  for (std::size_t i = 0; i < checked.parts.size(); ++i) {
+    const std::string& part = checked.parts[i];
+    if (checked.is_index[i])
+      override_error(path, "--unset removes a key of a map, not an element of a list", "--unset");
+    if (!cur.IsMap() || !cur[part])
+      override_error(path, fmt::format("cannot unset '{}': it is not in the case file", path),
+                     "--unset");
+    if (i + 1 == checked.parts.size()) {
+      cur.remove(part);
+      return;
+    }
+    YAML::Node next;
+    next.reset(cur[part]);
+    cur.reset(next);
+  }
+}
+
+void apply_override(CaseContext& ctx, YAML::Node& root, const std::string& assignment) {
+  const std::size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    override_error(assignment, fmt::format("expected KEY=VALUE, got '{}'", assignment));
+  const std::string path = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  const CheckedPath checked = check_path(path, "--set");
+  const std::vector<std::string>& parts = checked.parts;
+  const std::vector<bool>& is_index = checked.is_index;
+  std::string walked;
 
   YAML::Node value;
   try {
@@ -294,6 +332,13 @@ void apply_override(CaseContext& ctx, YAML::Node& root, const std::string& assig
     }
   }
   ctx.add_override_value(value);
+  // time takes exactly one of steps and end_time: setting one replaces the other.
+  if (path == "time.steps" || path == "time.end_time") {
+    YAML::Node time;
+    time.reset(root["time"]);
+    const char* other = path == "time.steps" ? "end_time" : "steps";
+    if (time.IsMap() && time[other]) time.remove(other);
+  }
 }
 
 }  // namespace perifrac::case_detail
