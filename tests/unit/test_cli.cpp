@@ -205,6 +205,30 @@ TEST(Cli, RunWritesTheOutputFolder) {
   EXPECT_EQ(second["bonds"], summary["bonds"]);
 }
 
+TEST(Cli, RunLogShowsFractureState) {
+  TempDir dir;
+  write(dir / "tiny.yaml", kTinyCase);
+  const Result r = perifrac({"run", (dir / "tiny.yaml").string(), "-o", (dir / "out").string()}, dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  // The log (every 10 % off a terminal) and the final line carry the fracture state.
+  EXPECT_TRUE(contains(r.err, "broken bonds ")) << r.err;
+  EXPECT_TRUE(contains(r.err, "max damage ")) << r.err;
+  EXPECT_TRUE(contains(r.err, "20 steps, t = ")) << r.err;
+}
+
+TEST(Cli, UnsetAndStepsReplacingEndTime) {
+  TempDir dir;
+  write(dir / "tiny.yaml", kTinyCase);
+  const fs::path out = dir / "out";
+  const Result r = perifrac({"run", (dir / "tiny.yaml").string(), "-o", out.string(), "--set",
+                             "time.end_time=1", "--set", "time.steps=3"}, dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(read_json(out / "summary.json").value("steps", 0L), 3);
+  const Result bad = perifrac({"check", (dir / "tiny.yaml").string(), "--unset", "time.stepz"}, dir);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_TRUE(contains(bad.err, "--unset: error:")) << bad.err;
+}
+
 TEST(Cli, ZeroStepsWritesTheInitialState) {
   TempDir dir;
   write(dir / "tiny.yaml", kTinyCase);

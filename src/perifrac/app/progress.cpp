@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <string>
+#include <utility>
 
 namespace perifrac {
 
@@ -15,12 +16,13 @@ std::string format_duration(double seconds) {
 }
 }  // namespace
 
-Progress::Progress(long total_steps, std::FILE* stream)
+Progress::Progress(long total_steps, std::FILE* stream, std::function<std::string()> status)
     : total_(total_steps),
       stream_(stream),
       terminal_(isatty(fileno(stream)) != 0),
       start_(std::chrono::steady_clock::now()),
-      last_print_(start_) {
+      last_print_(start_),
+      status_(std::move(status)) {
   next_log_step_ = total_ / 10;
 }
 
@@ -35,22 +37,22 @@ void Progress::update(long step, double time) {
   if (terminal_) {
     if (std::chrono::duration<double>(now - last_print_).count() < 0.25) return;
     last_print_ = now;
-    fmt::print(stream_, "\r  step {}/{} ({:.0f}%)  t = {:.4g} s  wall {}  ETA {}   ", step, total_,
+    fmt::print(stream_, "\r  step {}/{} ({:.0f}%)  t = {:.4g} s  wall {}  ETA {}{}   ", step, total_,
                100.0 * static_cast<double>(step) / static_cast<double>(total_), time,
-               format_duration(wall), format_duration(eta));
+               format_duration(wall), format_duration(eta), status_text());
     std::fflush(stream_);
   } else if (step >= next_log_step_ && step < total_) {
     next_log_step_ += std::max(1L, total_ / 10);
-    fmt::print(stream_, "perifrac: step {}/{}  t = {:.4g} s  wall {}  ETA {}\n", step, total_, time,
-               format_duration(wall), format_duration(eta));
+    fmt::print(stream_, "perifrac: step {}/{}  t = {:.4g} s  wall {}  ETA {}{}\n", step, total_, time,
+               format_duration(wall), format_duration(eta), status_text());
     std::fflush(stream_);
   }
 }
 
 void Progress::finish(long step, double time) {
   if (terminal_) fmt::print(stream_, "\r\033[K");
-  fmt::print(stream_, "perifrac: {} steps, t = {:.6g} s, wall {}\n", step, time,
-             format_duration(elapsed_seconds()));
+  fmt::print(stream_, "perifrac: {} steps, t = {:.6g} s, wall {}{}\n", step, time,
+             format_duration(elapsed_seconds()), status_text());
 }
 
 }  // namespace perifrac

@@ -3,12 +3,16 @@
 // sparse log lines (every 10 %) otherwise.
 #include <chrono>
 #include <cstdio>
+#include <functional>
+#include <string>
 
 namespace perifrac {
 
 class Progress {
  public:
-  Progress(long total_steps, std::FILE* stream);
+  // status: what the run is doing (broken bonds, damage, pressure), asked for only when a
+  // line is printed; may be empty.
+  Progress(long total_steps, std::FILE* stream, std::function<std::string()> status = {});
   void update(long step, double time);
   void finish(long step, double time);
   double elapsed_seconds() const;
@@ -20,6 +24,8 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_print_;
   long next_log_step_ = 0;
+  std::function<std::string()> status_;
+  std::string status_text() const { return status_ ? "  " + status_() : std::string(); }
 };
 
 }  // namespace perifrac

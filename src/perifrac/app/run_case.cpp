@@ -13,6 +13,7 @@
 #include "perifrac/app/front_probes.hpp"
 #include "perifrac/app/fracture_report.hpp"
 #include "perifrac/app/progress.hpp"
+#include "perifrac/app/run_status.hpp"
 #include "perifrac/app/simulation.hpp"
 #include "perifrac/core/error.hpp"
 #include "perifrac/io/atomic_file.hpp"
@@ -413,7 +414,7 @@ int CaseRunner<D>::run(const std::string& resolved_yaml) {
   for (const auto& law : sim_.laws())
     if (law.critical_stretch > 0)
       fmt::print(stderr, "perifrac: material {}: critical stretch {}\n", law.name, fracture_description(law));
-  Progress progress(total, stderr);
+  Progress progress(total, stderr, [this] { return run_status(sim_); });
   try {
     sim_.initialise();
     if (sim_.is_static()) {
