@@ -116,6 +116,15 @@ def strip_case(model: str, dim: int, influence: str, m: float, angle: float, dx:
     return case, info
 
 
+def run_steps(path: Path, perifrac: Path) -> int:
+    """The number of steps the case at path will run (from `perifrac check`)."""
+    check = subprocess.run([str(perifrac), "check", str(path)], capture_output=True, text=True)
+    if check.returncode != 0:
+        raise RuntimeError(check.stderr + check.stdout)
+    line = next(x for x in check.stdout.splitlines() if x.startswith("stable dt"))
+    return int(line.split(",")[-1].split()[0])
+
+
 def run_strip(case: dict, info: dict, out: Path, perifrac: Path, frames: int = 120) -> dict:
     """Runs the strip (or reuses a finished run of the same case in out) and evaluates it."""
     path = out / "strip.yaml"
@@ -128,11 +137,7 @@ def run_strip(case: dict, info: dict, out: Path, perifrac: Path, frames: int = 1
         shutil.rmtree(out)
     out.mkdir(parents=True)
     path.write_text(yaml.safe_dump(case, sort_keys=False))
-    check = subprocess.run([str(perifrac), "check", str(path)], capture_output=True, text=True)
-    if check.returncode != 0:
-        raise RuntimeError(check.stderr + check.stdout)
-    steps = next(int(w) for line in check.stdout.splitlines() if line.startswith("stable dt")
-                 for w in [line.split(",")[-1].split()[0]])
+    steps = run_steps(path, perifrac)
     case["output"] = {"frame_every": max(1, steps // frames), "series_every": max(1, steps // 2000),
                       "fields": ["strain_energy_density", "volume", "displacement", "damage"]}
     path.write_text(yaml.safe_dump(case, sort_keys=False))
@@ -197,7 +202,7 @@ def evaluate(out: Path, info: dict) -> dict:
     # Quasi-statically the far field is uniaxial stress growing linearly in time, so
     # sqrt(G) is linear in t: fit it over the frames before the tip moves (after the first
     # tenth of the ramp) and read G from the fit.
-    moved = np.nonzero(advance >= 2 * dx)[0]
+    moved = np.nonzero(advance >= 2 * dx)[0]  # the onset (at_advance(2 dx) below)
     t_moved = float(t[moved[0]]) if moved.size else float(t[-1])
     fit = (t_frames > 0.1 * info["t_ramp"]) & (t_frames <= t_moved)
     if fit.sum() >= 3:

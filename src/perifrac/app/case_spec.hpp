@@ -54,6 +54,7 @@ struct FractureSpec {
   // the energy argument gives it (the paper's criterion). No effect on a given s_c.
   enum class Calibration { lattice, none };
   Calibration calibration = Calibration::lattice;
+  bool derived_from_energy() const { return kind == Kind::energy || kind == Kind::toughness; }
 };
 
 struct MaterialSpec {

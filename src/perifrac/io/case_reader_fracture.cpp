@@ -9,8 +9,7 @@ namespace perifrac::case_detail {
 void read_fracture_calibration(const CaseContext& ctx, const MapView& m,
                                const std::vector<Entry>& fracture, const CaseSpec& spec,
                                MaterialSpec& mat) {
-  const bool from_energy = mat.fracture.kind == FractureSpec::Kind::energy ||
-                           mat.fracture.kind == FractureSpec::Kind::toughness;
+  const bool from_energy = mat.fracture.derived_from_energy();
   const auto given = m.get("fracture_calibration");
   if (given) {
     if (!from_energy)

@@ -33,9 +33,8 @@ void check_tree(const CaseContext& ctx, const Entry& root);
 
 // Applies one `a.b.c=value` override to `root` (value parsed as YAML). The path
 // must exist in the schema; list elements are indexed by number (bodies.0.rigid),
-// and an index equal to the list's length appends an element.
-// `--set key.path=value`. Setting time.steps removes time.end_time and the reverse (a case
-// takes exactly one of them).
+// and an index equal to the list's length appends an element. Setting time.steps removes
+// time.end_time and the reverse (a case takes exactly one of them).
 void apply_override(CaseContext& ctx, YAML::Node& root, const std::string& assignment);
 
 // `--unset key.path`: removes a key of a map from the tree (the reader's default applies);

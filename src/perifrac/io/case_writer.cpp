@@ -82,7 +82,7 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
       put(out, "    stabilization: {}", num(m.stabilization));
     if (const char* key = fracture_key(m.fracture.kind)) {
       put(out, "    {}: {}", key, num(m.fracture.value));
-      if (m.fracture.kind == FractureSpec::Kind::energy || m.fracture.kind == FractureSpec::Kind::toughness) {
+      if (m.fracture.derived_from_energy()) {
         put(out, "    fracture_calibration: {}",
             m.fracture.calibration == FractureSpec::Calibration::lattice ? "lattice" : "none");
         // What the criterion comes to (reported, not read back).

@@ -19,18 +19,6 @@ double shell_measure(double r, int dimension, double thickness) {
 }
 }  // namespace
 
-ToughnessQuery toughness_query(const MaterialSpec& spec, int dimension, double horizon_factor,
-                               double lattice_angle_deg) {
-  ToughnessQuery q;
-  q.model = spec.model;
-  q.dimension = dimension;
-  q.influence = spec.influence.kind;
-  q.influence_alpha = spec.influence.alpha;
-  q.horizon_factor = horizon_factor;
-  q.lattice_angle_deg = dimension == 2 ? lattice_angle_deg : 0.0;
-  return q;
-}
-
 MaterialLaw make_material_law(const MaterialSpec& spec, int dimension, double horizon,
                               double thickness, double horizon_factor, double lattice_angle_deg) {
   MaterialLaw law;

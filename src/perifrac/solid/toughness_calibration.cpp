@@ -45,6 +45,18 @@ std::string range_text(const std::map<double, double>& points) {
 
 }  // namespace
 
+ToughnessQuery toughness_query(const MaterialSpec& spec, int dimension, double horizon_factor,
+                               double lattice_angle_deg) {
+  ToughnessQuery q;
+  q.model = spec.model;
+  q.dimension = dimension;
+  q.influence = spec.influence.kind;
+  q.influence_alpha = spec.influence.alpha;
+  q.horizon_factor = horizon_factor;
+  q.lattice_angle_deg = dimension == 2 ? lattice_angle_deg : 0.0;
+  return q;
+}
+
 ToughnessRatio lattice_toughness_ratio(const ToughnessQuery& q) {
   ToughnessRatio result;
   const std::string combination =

@@ -1,9 +1,9 @@
 #pragma once
-// Lattice calibration of the critical stretch (docs/models.md, "Crack growth at K_IC").
+// Lattice calibration of the critical stretch (docs/fracture-calibration.md).
 //
 // s_c from G_c (or K_IC) fixes the energy of the broken bonds per crack area, but a
 // discrete crack tip only advances once its nearest bonds are strained past s_c, which
-// takes a stress intensity beta x K_IC (lattice trapping; beta ~ 1.3-1.9 at delta = 3 dx).
+// takes a stress intensity beta x K_IC (lattice trapping; beta = 1.03-1.69 at delta = 3 dx).
 // beta was measured on steady growth in a strip under grip displacement
 // (validation/crack_onset/measure_ratio.py) for every model, dimension, influence function,
 // m = delta/dx and 2D lattice angle in toughness_table.cpp; the calibrated criterion uses
