@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "perifrac/app/case_spec.hpp"
+#include "perifrac/spec/case_spec.hpp"
 #include "perifrac/bc/boundary_set.hpp"
 #include "perifrac/bc/mirror_layers.hpp"
 #include "perifrac/contact/contact_forces.hpp"

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "perifrac/app/case_spec.hpp"
+#include "perifrac/spec/case_spec.hpp"
 #include "perifrac/model/point_store.hpp"
 
 namespace perifrac {

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "perifrac/app/case_spec.hpp"
+#include "perifrac/spec/case_spec.hpp"
 #include "perifrac/model/point_store.hpp"
 
 namespace perifrac {

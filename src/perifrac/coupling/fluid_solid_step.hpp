@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "perifrac/app/case_spec.hpp"
+#include "perifrac/spec/case_spec.hpp"
 #include "perifrac/coupling/fluid_inflow.hpp"
 #include "perifrac/fluid/fluid_fields.hpp"
 #include "perifrac/fluid/fluid_influence.hpp"

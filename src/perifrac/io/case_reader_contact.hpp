@@ -2,7 +2,7 @@
 // Private to the case reader: the `contact` map (docs/case-file.md, contact).
 #include <string>
 
-#include "perifrac/app/case_spec.hpp"
+#include "perifrac/spec/case_spec.hpp"
 #include "perifrac/io/case_yaml_util.hpp"
 
 namespace perifrac::case_detail {

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "perifrac/app/case_spec.hpp"
+#include "perifrac/spec/case_spec.hpp"
 #include "perifrac/io/case_regions.hpp"
 #include "perifrac/io/case_yaml_util.hpp"
 

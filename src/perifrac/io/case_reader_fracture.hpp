@@ -3,7 +3,7 @@
 // "Fracture").
 #include <vector>
 
-#include "perifrac/app/case_spec.hpp"
+#include "perifrac/spec/case_spec.hpp"
 #include "perifrac/io/case_yaml_util.hpp"
 
 namespace perifrac::case_detail {

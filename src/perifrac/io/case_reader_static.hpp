@@ -3,7 +3,7 @@
 // tolerance and iteration limit, face pressures on boundary conditions, and `apertures`.
 #include <string>
 
-#include "perifrac/app/case_spec.hpp"
+#include "perifrac/spec/case_spec.hpp"
 #include "perifrac/io/case_yaml_util.hpp"
 
 namespace perifrac::case_detail {

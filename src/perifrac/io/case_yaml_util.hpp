@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "perifrac/app/case_spec.hpp"
+#include "perifrac/spec/case_spec.hpp"
 #include "perifrac/core/types.hpp"
 
 namespace perifrac::case_detail {

@@ -1,7 +1,7 @@
 #pragma once
 #include <vector>
 
-#include "perifrac/app/case_spec.hpp"
+#include "perifrac/spec/case_spec.hpp"
 #include "perifrac/model/point_store.hpp"
 #include "perifrac/neighbors/bond_family.hpp"
 #include "perifrac/solid/material_law.hpp"

@@ -2,7 +2,7 @@
 // Influence functions omega(r) for r <= delta (paper Eq. 4 and the classical choices).
 #include <cmath>
 
-#include "perifrac/app/case_spec.hpp"
+#include "perifrac/spec/case_spec.hpp"
 
 namespace perifrac {
 

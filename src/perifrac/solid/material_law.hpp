@@ -4,7 +4,7 @@
 // criterion); the loops never see the case.
 #include <string>
 
-#include "perifrac/app/case_spec.hpp"
+#include "perifrac/spec/case_spec.hpp"
 #include "perifrac/solid/influence.hpp"
 #include "perifrac/solid/stress_law.hpp"
 

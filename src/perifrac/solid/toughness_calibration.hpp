@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "perifrac/app/case_spec.hpp"
+#include "perifrac/spec/case_spec.hpp"
 
 namespace perifrac {
 
