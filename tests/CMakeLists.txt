@@ -32,3 +32,8 @@ add_test(NAME crack_onset_strip_calibrated
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/validation/crack_onset/measure_ratio.py --self-test
                  --perifrac $<TARGET_FILE:perifrac> --out ${CMAKE_CURRENT_BINARY_DIR}/crack_onset_strip)
 set_tests_properties(crack_onset_strip_calibrated PROPERTIES LABELS verification ENVIRONMENT OMP_NUM_THREADS=1)
+
+# The folder layering of docs/architecture.md ("Layers"): no include goes to a lower layer.
+add_test(NAME layers_follow_architecture
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layers.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(layers_follow_architecture PROPERTIES LABELS unit)

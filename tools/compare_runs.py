@@ -15,7 +15,7 @@ import json
 import pathlib
 import sys
 
-TIMING_WORDS = ("seconds", "per_second", "wall", "elapsed", "date", "started", "finished",
+TIMING_WORDS = ("seconds", "runtime", "per_second", "wall", "elapsed", "date", "started", "finished",
                 "_time_s", "throughput", "memory")
 
 

@@ -121,7 +121,7 @@ void NeighbourRebuild(benchmark::State& s) {
 }
 
 // The bond sweeps of one coupled step's force evaluation (no walls), as the standalone
-// kernels (five sweeps) and as the two fused passes FluidSolidStep uses.
+// kernels (five sweeps) and as the two fused passes the fluid system uses.
 template <int D>
 void ForceSweepsSeparate(benchmark::State& s) {
   const Vec<D> g = Vec<D>::Zero();

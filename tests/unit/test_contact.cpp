@@ -20,6 +20,13 @@ namespace {
 
 constexpr double kVolume = 1e-9;
 
+// The contact members are the store's owned points [0, owned).
+template <int D>
+PointStore<D>& owning(PointStore<D>& points, std::size_t owned) {
+  points.owned = owned;
+  return points;
+}
+
 template <int D>
 PointStore<D> make_points(const std::vector<Vec<D>>& at, const std::vector<int>& body) {
   PointStore<D> p;
@@ -84,7 +91,7 @@ TEST(Contact, TwoPointsZeroBeyondDistanceRepulsiveInside) {
     SCOPED_TRACE(r);
     PointStore<2> p = make_points<2>({Vec<2>(0, 0), Vec<2>(r, 0)}, {0, 1});
     const BondFamilies bonds = no_bonds(2);
-    ContactForces<2> contact(params(), {k}, p, 2);
+    ContactForces<2> contact(params(), {k}, owning(p, 2));
     contact.add_forces(p, bonds);
     const ContactParameters c = params();
     if (r >= c.distance) {
@@ -113,7 +120,7 @@ TEST(Contact, ForceIsMinusTheGradientOfTheEnergy) {
   auto energy_at = [&](double x) {
     PointStore<2> p = make_points<2>({Vec<2>(0, 0), Vec<2>(x, 0)}, {0, 1});
     const BondFamilies bonds = no_bonds(2);
-    ContactForces<2> contact(params(), {k}, p, 2);
+    ContactForces<2> contact(params(), {k}, owning(p, 2));
     contact.add_forces(p, bonds);
     return std::make_pair(contact.energy(p, bonds), p.internal_force[1][0] * kVolume);
   };
@@ -132,7 +139,7 @@ TEST(Contact, PairForcesExactlyAntisymmetricInAnyDirectionAndMaterial) {
     PointStore<3> p = make_points<3>({a, b}, {0, 1});
     p.material[1] = 1;  // different stiffness: k_ij is still symmetric
     const BondFamilies bonds = no_bonds(2);
-    ContactForces<3> contact(params(), {3.0, 11.0}, p, 2);
+    ContactForces<3> contact(params(), {3.0, 11.0}, owning(p, 2));
     contact.add_forces(p, bonds);
     for (int d = 0; d < 3; ++d) EXPECT_EQ(p.internal_force[0][d], -p.internal_force[1][d]);
     EXPECT_LT(p.internal_force[0].dot(b - a), 0.0);  // repulsive
@@ -150,7 +157,7 @@ TEST(Contact, TotalForceOfACloudVanishes) {
   }
   PointStore<3> p = make_points<3>(at, body);
   const BondFamilies bonds = no_bonds(at.size());
-  ContactForces<3> contact(params(), {5.0}, p, at.size());
+  ContactForces<3> contact(params(), {5.0}, owning(p, at.size()));
   contact.add_forces(p, bonds);
   ASSERT_GT(contact.last().pairs, 10);
   Vec<3> total = Vec<3>::Zero();
@@ -169,7 +176,7 @@ TEST(Contact, SameBodyPairsOnlyWithSelfContactAndNeverWhileBonded) {
   {  // one body, no self-contact: nothing
     PointStore<2> p = make_points<2>(at, {0, 0});
     const BondFamilies bonds = no_bonds(2);
-    ContactForces<2> contact(params(false), {1.0}, p, 2);
+    ContactForces<2> contact(params(false), {1.0}, owning(p, 2));
     contact.add_forces(p, bonds);
     EXPECT_EQ(contact.list().pairs(), 0u);
     EXPECT_EQ(p.internal_force[0], Vec<2>::Zero());
@@ -177,7 +184,7 @@ TEST(Contact, SameBodyPairsOnlyWithSelfContactAndNeverWhileBonded) {
   {  // self-contact, bonded: a candidate, but the bond acts, not contact
     PointStore<2> p = make_points<2>(at, {0, 0});
     BondFamilies bonds = bonds_between(2, {{0, 1}});
-    ContactForces<2> contact(params(true), {1.0}, p, 2);
+    ContactForces<2> contact(params(true), {1.0}, owning(p, 2));
     contact.add_forces(p, bonds);
     EXPECT_EQ(contact.list().pairs(), 1u);
     EXPECT_EQ(contact.list().bond()[0], 0);  // the half in point 0's family
@@ -196,7 +203,7 @@ TEST(Contact, SameBodyPairsOnlyWithSelfContactAndNeverWhileBonded) {
   {  // self-contact, never bonded (e.g. across a precrack): contact
     PointStore<2> p = make_points<2>(at, {0, 0});
     const BondFamilies bonds = no_bonds(2);
-    ContactForces<2> contact(params(true), {1.0}, p, 2);
+    ContactForces<2> contact(params(true), {1.0}, owning(p, 2));
     contact.add_forces(p, bonds);
     EXPECT_EQ(contact.list().bond()[0], -1);
     EXPECT_LT(p.internal_force[0][0], 0.0);
@@ -204,7 +211,7 @@ TEST(Contact, SameBodyPairsOnlyWithSelfContactAndNeverWhileBonded) {
   {  // different bodies with self-contact on: contact (a bond cannot exist)
     PointStore<2> p = make_points<2>(at, {0, 1});
     const BondFamilies bonds = no_bonds(2);
-    ContactForces<2> contact(params(true), {1.0}, p, 2);
+    ContactForces<2> contact(params(true), {1.0}, owning(p, 2));
     contact.add_forces(p, bonds);
     EXPECT_LT(p.internal_force[0][0], 0.0);
   }
@@ -216,7 +223,7 @@ TEST(Contact, RigidPointsPushButTwoRigidPointsDoNot) {
   p.flags[0] = kRigid;
   p.flags[2] = kRigid;
   const BondFamilies bonds = no_bonds(3);
-  ContactForces<2> contact(params(), {1.0}, p, 3);
+  ContactForces<2> contact(params(), {1.0}, owning(p, 3));
   contact.add_forces(p, bonds);
   EXPECT_EQ(contact.list().pairs(), 2u);  // 0-1 and 1-2; not the rigid pair 0-2
   EXPECT_GT(p.internal_force[1][0], 0.0);
@@ -230,7 +237,7 @@ TEST(Contact, FictitiousAndMirrorPointsTakeNoPart) {
   PointStore<2> p = make_points<2>(at, {0, 1, 1});
   p.flags[1] = kFictitious;  // flagged
   const BondFamilies bonds = no_bonds(3);
-  ContactForces<2> contact(params(), {1.0}, p, 2);  // point 2 is beyond real_count
+  ContactForces<2> contact(params(), {1.0}, owning(p, 2));  // point 2 is beyond real_count
   contact.add_forces(p, bonds);
   EXPECT_EQ(contact.list().members().size(), 1u);
   EXPECT_EQ(contact.list().pairs(), 0u);
@@ -309,7 +316,7 @@ TEST(Contact, VerletListMatchesBruteForceSelfContact) { check_verlet_against_bru
 TEST(Contact, RebuildsOnlyWhenAPointMovedMoreThanHalfTheSkin) {
   PointStore<2> p = make_points<2>({Vec<2>(0, 0), Vec<2>(1.5, 0)}, {0, 1});
   const BondFamilies bonds = no_bonds(2);
-  ContactForces<2> contact(params(), {1.0}, p, 2);
+  ContactForces<2> contact(params(), {1.0}, owning(p, 2));
   contact.add_forces(p, bonds);
   EXPECT_EQ(contact.rebuilds(), 1);
   EXPECT_EQ(contact.list().pairs(), 0u);  // 1.5 > d + skin = 1.4
@@ -331,7 +338,7 @@ TEST(Contact, RebuildsOnlyWhenAPointMovedMoreThanHalfTheSkin) {
 TEST(Contact, StiffnessBoundOnMovingPointsOnly) {
   PointStore<3> p = make_points<3>({Vec<3>(0, 0, 0), Vec<3>(5, 0, 0)}, {0, 1});
   p.flags[1] = kRigid;
-  ContactForces<3> contact(params(), {4.0}, p, 2);
+  ContactForces<3> contact(params(), {4.0}, owning(p, 2));
   std::vector<double> s(2, 1.0);
   contact.add_stiffness(p, s);
   EXPECT_DOUBLE_EQ(s[0], 1.0 + 8 * 4.0 / 3.0 * kVolume);

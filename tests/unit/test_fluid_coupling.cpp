@@ -37,9 +37,9 @@ TEST(FluidCoupling, TankAtRestStaysAtRest) {
   ASSERT_NE(sim.fluid(), nullptr);
   EXPECT_EQ(sim.fluid()->points().size(), 100u);
   sim.initialise();
-  const double m0 = sim.fluid()->report(sim.points()).mass;
+  const double m0 = sim.fluid_report().mass;
   for (long s = 0; s < sim.total_steps(); ++s) sim.step();
-  const FluidReport r = sim.fluid()->report(sim.points());
+  const FluidReport r = sim.fluid_report();
   EXPECT_EQ(r.penetrations, 0);
   EXPECT_DOUBLE_EQ(r.mass, m0);
   double vmax = 0, err = 0, n = 0;

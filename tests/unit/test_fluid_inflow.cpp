@@ -1,4 +1,4 @@
-// The inflow boundary (src/perifrac/coupling/fluid_inflow): points are created at the
+// The inflow boundary (src/perifrac/fluid/fluid_inflow): points are created at the
 // injected rate, prescribed points move at exactly the inflow velocity, points leave the
 // buffer and go free, a rotated lattice repeats its slab by the right period, and the
 // damage_front probe.

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "perifrac/io/atomic_file.hpp"
-#include "perifrac/io/field_registry.hpp"
+#include "perifrac/model/field_registry.hpp"
 #include "perifrac/io/series_writer.hpp"
 #include "perifrac/io/vtu_writer.hpp"
 

@@ -2,7 +2,7 @@
 // its rim, by half on the rim.
 #include <gtest/gtest.h>
 
-#include "perifrac/neighbors/bond_builder.hpp"
+#include "perifrac/solid/bond_builder.hpp"
 
 namespace perifrac {
 namespace {

@@ -33,7 +33,7 @@
 #   a large c0 makes of tiny density errors; at c0 = 300 it cut the aligned front error
 #   from 0.17 to 0.11 (C_l c0 = 25 m/s).
 # - C_PST = 0 (the paper: 0.01 with v_max 2.38). Points next to a wall are never shifted
-#   (FluidSolidStep::advance); at c0 = 300 C_PST 0.01 changed dZ/dT error 0.070 -> 0.061
+#   (the fluid advance, app/step_plan.cpp); at c0 = 300 C_PST 0.01 changed dZ/dT error 0.070 -> 0.061
 #   and the aligned error 0.093 -> 0.084. Shifting is a numerical regulariser: off here.
 # - surface_density_floor: true (docs/fluid.md): without it the truncated continuity sum
 #   at the spreading free surface drives surface points to rho/rho0 = 0.5 by t = 0.04 s.

@@ -46,7 +46,7 @@ struct ProbeColumns {
 // fluid's influence function w. Returns {pressure, support}, support = sum w V over the
 // full-lattice value (1 inside the fluid, 0 where no fluid is within delta: then p = 0).
 template <int D>
-std::pair<double, double> probe_pressure(const FluidSolidStep<D>& fluid, const Vec<D>& x,
+std::pair<double, double> probe_pressure(const FluidSystem<D>& fluid, const Vec<D>& x,
                                          double delta, double full_support) {
   const FluidPoints<D>& fp = fluid.points();
   const FluidInfluence influence = make_fluid_influence(fluid.material(), fluid.spacing());
@@ -202,7 +202,7 @@ void CaseRunner<D>::add_series_row() {
       for (int d = 0; d < D; ++d) row.push_back(reaction[d]);
     }
   if (const auto* fluid = sim_.fluid()) {
-    const FluidReport r = fluid->report(sim_.points());
+    const FluidReport r = sim_.fluid_report();
     row.insert(row.end(), {r.mass, r.kinetic, r.potential, static_cast<double>(r.penetrations)});
     fluid->inflow_values(row);
   }

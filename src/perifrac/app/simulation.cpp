@@ -10,8 +10,9 @@
 
 #include "perifrac/core/error.hpp"
 #include "perifrac/geometry/lattice.hpp"
-#include "perifrac/neighbors/bond_builder.hpp"
+#include "perifrac/solid/bond_builder.hpp"
 #include "perifrac/neighbors/cell_grid.hpp"
+#include "perifrac/sync/mirror_sync.hpp"
 
 namespace perifrac {
 
@@ -25,10 +26,11 @@ Simulation<D>::Simulation(const CaseSpec& spec) : spec_(spec), solid_(laws_, D) 
   }
   build_points();
   boundaries_.resolve(spec_, body_names_, points_);
-  real_count_ = points_.size();
+  points_.owned = points_.size();  // the mirror images appended next are ghosts
   const double reach =
       spec_.horizon() + (spec_.partial_volumes ? 0.5 * spec_.spacing * std::sqrt(double(D)) : 0.0);
   mirrors_.build(spec_, points_, reach);
+  sync_ = std::make_unique<MirrorSync<D>>(mirrors_);
   BondBuildOptions options;
   options.horizon = spec_.horizon();
   options.spacing = spec_.spacing;
@@ -39,7 +41,7 @@ Simulation<D>::Simulation(const CaseSpec& spec) : spec_(spec), solid_(laws_, D) 
   for (const auto& [image, root] : mirrors_.roots())
     points_.weighted_volume[image] = points_.weighted_volume[root];
 
-  for (std::size_t i = 0; i < real_count_; ++i) {
+  for (std::size_t i = 0; i < points_.owned; ++i) {
     auto& summary = body_summaries_[points_.body[i]];
     summary.bonds += bonds_.offset[i + 1] - bonds_.offset[i];
   }
@@ -55,13 +57,12 @@ Simulation<D>::Simulation(const CaseSpec& spec) : spec_(spec), solid_(laws_, D) 
     for (const MaterialLaw& law : laws_)
       stiffness.push_back(spec_.contact.stiffness *
                           contact_micromodulus(law, D, spec_.horizon(), spec_.thickness));
-    contact_ = std::make_unique<ContactForces<D>>(contact, std::move(stiffness), points_, real_count_);
+    contact_ = std::make_unique<ContactForces<D>>(contact, std::move(stiffness), points_);
   }
   stable_dt_ = estimate_stable_dt();
   double auto_dt = spec_.time.safety_factor * stable_dt_;
   if (!spec_.fluids.empty()) {  // fluid ids follow the solid ids
-    fluid_ = std::make_unique<FluidSolidStep<D>>(spec_, static_cast<std::int64_t>(real_count_));
-    fluid_->set_mirror_roots(mirrors_.roots());
+    build_fluid();
     const double fluid_dt = fluid_->time_step();  // has its own CFL factor
     stable_dt_ = std::min(stable_dt_, fluid_dt);
     auto_dt = std::min(auto_dt, fluid_dt);
@@ -76,6 +77,31 @@ Simulation<D>::Simulation(const CaseSpec& spec) : spec_(spec), solid_(laws_, D) 
     total_steps_ = *spec_.time.steps;
   else
     total_steps_ = static_cast<long>(std::ceil(*spec_.time.end_time / dt_ - 1e-9));
+}
+
+template <int D>
+void Simulation<D>::build_fluid() {
+  // Fluid ids follow the solid ids.
+  fluid_ = std::make_unique<FluidSystem<D>>(FluidSetup::from_case(spec_),
+                                            static_cast<std::int64_t>(points_.owned));
+  WallCouplingOptions options;
+  options.adami = spec_.coupling.wall_model == CouplingSpec::WallModel::adami;
+  options.free_slip = spec_.coupling.free_slip;
+  options.mirror_walls = spec_.coupling.mirror_walls;
+  options.walls_at_rest = spec_.time.solver == SolverKind::static_relaxation;
+  walls_ = std::make_unique<WallCoupling<D>>(*fluid_, options);
+  walls_->set_mirror_roots(mirrors_.roots());
+  held_ = std::make_unique<HeldFluidFollower<D>>(*fluid_);
+  for (const BodySpec& body : spec_.bodies)
+    if (body.rigid) rigid_regions_.push_back(body.region);
+}
+
+template <int D>
+FluidReport Simulation<D>::fluid_report() const {
+  if (!fluid_) return {};
+  FluidReport report = fluid_->report();
+  report.penetrations = walls_->penetrations(*fluid_, points_, rigid_regions_);
+  return report;
 }
 
 template <int D>
@@ -149,59 +175,9 @@ double Simulation<D>::estimate_stable_dt() const {
 
 template <int D>
 std::vector<double> Simulation<D>::point_stiffness() const {
-  // C_ij the bond's stiffness d(pair force density)/d(extension): PMB c omega / |xi|;
-  // LPS omega (B/m_i + B/m_j + |A| D / m_i), including the dilatation coupling;
-  // correspondence: the LPS bound of the same elastic constants plus the stabilisation,
-  // 2 G_s c omega / |xi| (docs/models.md, "Correspondence").
-  const long n = static_cast<long>(points_.size());
-  std::vector<double> out(points_.size(), 0.0);
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    const std::int64_t begin = bonds_.offset[i], end = bonds_.offset[i + 1];
-    if (begin == end) continue;
-    const MaterialLaw& law = laws_[points_.material[i]];
-    double stiffness = 0;
-    for (std::int64_t k = begin; k < end; ++k) {
-      const Index j = bonds_.partner[k];
-      const double r0 = (points_.reference[j] - points_.reference[i]).norm();
-      double c = 0;
-      if (law.model == SolidModel::pmb) {
-        c = law.pmb_c * bonds_.weight[k] / r0;
-      } else {
-        const double mi = points_.weighted_volume[i], mj = points_.weighted_volume[j];
-        c = bonds_.weight[k] * (law.lps_b / mi + laws_[points_.material[j]].lps_b / mj +
-                                std::abs(law.lps_a) * law.dilatation_factor / mi);
-        if (law.model == SolidModel::correspondence)
-          c += 2.0 * law.stabilization * law.pmb_c * bonds_.weight[k] / r0;
-      }
-      stiffness += c * points_.volume[j];
-    }
-    out[i] = stiffness;
-  }
+  std::vector<double> out = solid_.point_stiffness(points_, bonds_);
   if (contact_) contact_->add_stiffness(points_, out);
   return out;
-}
-
-template <int D>
-void Simulation<D>::compute_forces(bool allow_breaking) {
-  broken_halves_ += solid_.compute(points_, bonds_, allow_breaking);
-  solid_.update_damage(points_, bonds_);
-  if (contact_) contact_->add_forces(points_, bonds_);  // internal: part of internal_force
-  if (fluid_) fluid_->compute(points_, real_count_, step_);
-}
-
-template <int D>
-void Simulation<D>::apply_loads() {
-  const long n = static_cast<long>(points_.size());
-  const Vec<D> g = from3<D>(spec_.gravity);
-  const double c = spec_.damping;
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    const double rho = points_.density[i];
-    points_.force[i] = points_.internal_force[i] + rho * g - (c * rho) * points_.velocity[i];
-  }
-  boundaries_.add_body_forces(points_, step_);
-  if (fluid_) fluid_->add_reaction(points_);
 }
 
 template <int D>
@@ -209,7 +185,7 @@ double Simulation<D>::external_power() const {
   // Power of everything but the bonds: loads on free components, support reactions
   // (minus the bond force) on held components.
   double power = 0;
-  const long n = static_cast<long>(real_count_);
+  const long n = static_cast<long>(points_.owned);
   for (long i = 0; i < n; ++i) {
     if (points_.flags[i] & kRigid) continue;
     for (int d = 0; d < D; ++d) {
@@ -220,69 +196,6 @@ double Simulation<D>::external_power() const {
     }
   }
   return power;
-}
-
-template <int D>
-void Simulation<D>::initialise() {
-  compute_forces(true);
-  apply_loads();
-  boundaries_.enforce_velocity(points_);
-  mirrors_.update_velocities(points_);
-  last_power_ = external_power();
-}
-
-template <int D>
-void Simulation<D>::step() {
-  const long n = static_cast<long>(points_.size());
-  const double half = 0.5 * dt_;
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    if (points_.flags[i] & kRigid) continue;
-    points_.velocity[i] += (half / points_.density[i]) * points_.force[i];
-  }
-  boundaries_.enforce_velocity(points_);
-  mirrors_.update_velocities(points_);
-  if (fluid_) fluid_->advance(points_, dt_);
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    if (points_.flags[i] & (kRigid | kFictitious)) continue;
-    points_.position[i] += dt_ * points_.velocity[i];
-  }
-  mirrors_.update_positions(points_);
-  ++step_;
-  time_ += dt_;
-  compute_forces(true);
-  apply_loads();
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    if (points_.flags[i] & kRigid) continue;
-    points_.velocity[i] += (half / points_.density[i]) * points_.force[i];
-  }
-  boundaries_.enforce_velocity(points_);
-  mirrors_.update_velocities(points_);
-  const double power = external_power();
-  external_work_ += half * (last_power_ + power);
-  last_power_ = power;
-  check_state();
-  if (fluid_) fluid_->check(step_, time_, dt_);
-}
-
-template <int D>
-void Simulation<D>::relax_step() {
-  relaxation_->update_velocity(points_, real_count_);
-  boundaries_.enforce_velocity(points_);  // held components stay put (static: no velocities)
-  mirrors_.update_velocities(points_);
-  const long n = static_cast<long>(points_.size());
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    if (points_.flags[i] & (kRigid | kFictitious)) continue;
-    points_.position[i] += points_.velocity[i];  // unit fictitious step
-  }
-  mirrors_.update_positions(points_);
-  ++step_;
-  compute_forces(true);
-  apply_loads();
-  check_state();
 }
 
 template <int D>
@@ -334,7 +247,7 @@ template <int D>
 EnergyReport Simulation<D>::energies() const {
   EnergyReport report;
   const std::vector<double> w = strain_energy_density();
-  for (std::size_t i = 0; i < real_count_; ++i) {
+  for (std::size_t i = 0; i < points_.owned; ++i) {
     const double mass = points_.density[i] * points_.volume[i];
     report.kinetic += 0.5 * mass * points_.velocity[i].squaredNorm();
     report.strain += w[i] * points_.volume[i];
@@ -347,7 +260,7 @@ EnergyReport Simulation<D>::energies() const {
 template <int D>
 double Simulation<D>::max_damage() const {
   double m = 0;
-  for (std::size_t i = 0; i < real_count_; ++i) m = std::max(m, points_.damage[i]);
+  for (std::size_t i = 0; i < points_.owned; ++i) m = std::max(m, points_.damage[i]);
   return m;
 }
 

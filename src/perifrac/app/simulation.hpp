@@ -1,7 +1,9 @@
 #pragma once
 // Simulation owns all state of one case: points, bonds, materials, boundary
-// conditions and the clock. It knows nothing of files; app/run_case drives it
-// and writes the output.
+// conditions, the fluid, the couplings and the clock. It knows nothing of files;
+// app/run_case drives it and writes the output. Its step plans (step(), relax_step(),
+// the order of every phase of every medium and the sync points between them) are in
+// app/step_plan.cpp.
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,13 +12,16 @@
 #include "perifrac/bc/boundary_set.hpp"
 #include "perifrac/bc/mirror_layers.hpp"
 #include "perifrac/contact/contact_forces.hpp"
-#include "perifrac/coupling/fluid_solid_step.hpp"
+#include "perifrac/coupling/held_fluid.hpp"
+#include "perifrac/coupling/wall_coupling.hpp"
+#include "perifrac/fluid/fluid_system.hpp"
 #include "perifrac/integrate/dynamic_relaxation.hpp"
-#include "perifrac/io/field_registry.hpp"
+#include "perifrac/model/field_registry.hpp"
 #include "perifrac/model/point_store.hpp"
 #include "perifrac/neighbors/bond_family.hpp"
 #include "perifrac/solid/material_law.hpp"
 #include "perifrac/solid/solid_forces.hpp"
+#include "perifrac/sync/ghost_sync.hpp"
 
 namespace perifrac {
 
@@ -47,16 +52,16 @@ class Simulation {
   // step_index() counts iterations, time() stays 0). Throws NumericalError if unstable.
   void relax_step();
   // The static residual of the current iterate (integrate/dynamic_relaxation.hpp).
-  Residual residual() const { return static_residual(points_, real_count_); }
+  Residual residual() const { return static_residual(points_); }
   bool is_static() const { return relaxation_ != nullptr; }
   double relaxation_damping() const { return relaxation_ ? relaxation_->damping() : 0.0; }
   // Recomputes bond forces (and breaks bonds if allowed) at the current positions.
   void compute_forces(bool allow_breaking = true);
 
   const CaseSpec& spec() const { return spec_; }
-  // All points; those from real_points() on are fictitious mirror images.
+  // All points; those from real_points() on (the store's ghosts) are mirror images.
   PointStore<D>& points() { return points_; }
-  std::size_t real_points() const { return real_count_; }
+  std::size_t real_points() const { return points_.owned; }
   const PointStore<D>& points() const { return points_; }
   BondFamilies& bonds() { return bonds_; }
   const std::vector<MaterialLaw>& laws() const { return laws_; }
@@ -71,11 +76,13 @@ class Simulation {
   long broken_bond_halves() const { return broken_halves_; }
   long bond_pairs() const { return static_cast<long>(bonds_.bonds() / 2); }
   std::size_t memory_bytes() const {
-    return points_.bytes() + bonds_.bytes() + (fluid_ ? fluid_->bytes() : 0) +
+    return points_.bytes() + bonds_.bytes() + (fluid_ ? fluid_->bytes() + walls_->bytes() : 0) +
            (contact_ ? contact_->bytes() : 0);
   }
   // The coupled fluid (null when the case has no fluids).
-  const FluidSolidStep<D>* fluid() const { return fluid_.get(); }
+  const FluidSystem<D>* fluid() const { return fluid_.get(); }
+  // The fluid's totals and the points that leaked into a solid (fluid cases only).
+  FluidReport fluid_report() const;
   // Contact forces between solid points (null when the case has no `contact`).
   const ContactForces<D>* contact() const { return contact_.get(); }
 
@@ -86,9 +93,15 @@ class Simulation {
 
  private:
   void build_points();
+  void build_fluid();
   double estimate_stable_dt() const;
   // S_i = sum_j C_ij V_j: the stiffness bound behind the stable step and the ADR density.
   std::vector<double> point_stiffness() const;
+  // Phases of the step plans (step_plan.cpp).
+  void half_kick_solid();
+  void drift_solid(double step_length);
+  void fluid_advance();
+  void fluid_forces();
   void apply_loads();
   double external_power() const;
   void check_state() const;
@@ -100,13 +113,16 @@ class Simulation {
   BondFamilies bonds_;
   BoundarySet<D> boundaries_;
   MirrorLayers<D> mirrors_;
+  std::unique_ptr<GhostSync<D>> sync_;  // the sync points' implementation (mirror images)
   SolidForces<D> solid_;
-  std::unique_ptr<FluidSolidStep<D>> fluid_;
+  std::unique_ptr<FluidSystem<D>> fluid_;          // case `fluids` only
+  std::unique_ptr<WallCoupling<D>> walls_;         // with fluid_
+  std::unique_ptr<HeldFluidFollower<D>> held_;     // with fluid_
+  std::vector<RegionPtr> rigid_regions_;           // penetration count of the fluid
   std::unique_ptr<ContactForces<D>> contact_;  // case `contact` only
   std::unique_ptr<DynamicRelaxation<D>> relaxation_;  // time.solver static only
   std::vector<BodySummary> body_summaries_;
   std::vector<std::string> body_names_;
-  std::size_t real_count_ = 0;  // points [0, real_count_) are real; the rest are mirror images
   long step_ = 0;
   double time_ = 0;
   double dt_ = 0;

@@ -137,9 +137,9 @@ std::size_t ContactVerletList<D>::bytes() const {
 namespace {
 
 template <int D>
-std::vector<Index> contact_members(const PointStore<D>& points, std::size_t real_count) {
+std::vector<Index> contact_members(const PointStore<D>& points) {
   std::vector<Index> members;
-  for (std::size_t i = 0; i < real_count && i < points.size(); ++i)
+  for (std::size_t i = 0; i < points.owned && i < points.size(); ++i)
     if (!(points.flags[i] & kFictitious)) members.push_back(static_cast<Index>(i));
   return members;
 }
@@ -148,9 +148,9 @@ std::vector<Index> contact_members(const PointStore<D>& points, std::size_t real
 
 template <int D>
 ContactForces<D>::ContactForces(const ContactParameters& params, std::vector<double> material_stiffness,
-                                const PointStore<D>& points, std::size_t real_count)
+                                const PointStore<D>& points)
     : params_(params), stiffness_(std::move(material_stiffness)),
-      list_(params, contact_members(points, real_count)), min_seen_(params.distance) {
+      list_(params, contact_members(points)), min_seen_(params.distance) {
   last_.min_distance = params.distance;
 }
 

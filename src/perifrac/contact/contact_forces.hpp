@@ -89,10 +89,10 @@ struct ContactReport {
 template <int D>
 class ContactForces {
  public:
-  // Members: the real points (index < real_count, not fictitious). material_stiffness[m]
+  // Members: the owned points (index < points.owned, not fictitious). material_stiffness[m]
   // is k of material m (stiffness x contact_micromodulus).
   ContactForces(const ContactParameters& params, std::vector<double> material_stiffness,
-                const PointStore<D>& points, std::size_t real_count);
+                const PointStore<D>& points);
 
   // Brings the list up to date and adds the contact force density to points.internal_force.
   void add_forces(PointStore<D>& points, const BondFamilies& bonds);

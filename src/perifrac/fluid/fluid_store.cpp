@@ -1,6 +1,6 @@
 #include "perifrac/fluid/fluid_store.hpp"
 
-#include <type_traits>
+#include "perifrac/model/field_arrays.hpp"
 
 namespace perifrac {
 
@@ -13,28 +13,20 @@ void FluidPoints<D>::update_volumes() {
 }
 
 template <int D>
+void FluidPoints<D>::resize(std::size_t n) {
+  for_each_field([n](const char*, auto& values) { resize_zero(values, n); });
+}
+
+template <int D>
 void FluidPoints<D>::permute(const std::vector<Index>& order) {
-  auto apply = [&order](auto& values) {
-    std::remove_reference_t<decltype(values)> reordered(values.size());
-    for (std::size_t k = 0; k < order.size(); ++k) reordered[k] = values[order[k]];
-    values.swap(reordered);
-  };
-  apply(global_id);
-  apply(flags);
-  apply(position);
-  apply(velocity);
-  apply(mass);
-  apply(density);
-  apply(volume);
-  apply(pressure);
+  for_each_field([&order](const char*, auto& values) { apply_order(values, order); });
 }
 
 template <int D>
 std::size_t FluidPoints<D>::bytes() const {
-  return global_id.capacity() * sizeof(std::int64_t) + flags.capacity() +
-         (position.capacity() + velocity.capacity()) * sizeof(Vec<D>) +
-         (mass.capacity() + density.capacity() + volume.capacity() + pressure.capacity()) *
-             sizeof(double);
+  std::size_t total = 0;
+  for_each_field([&total](const char*, const auto& values) { total += bytes_of(values); });
+  return total;
 }
 
 template struct FluidPoints<2>;

@@ -32,17 +32,27 @@ struct FluidPoints {
 
   std::size_t size() const { return position.size(); }
 
-  void resize(std::size_t n) {
-    global_id.resize(n, 0);
-    flags.resize(n, 0);
-    position.resize(n, Vec<D>::Zero());
-    velocity.resize(n, Vec<D>::Zero());
-    mass.resize(n, 0.0);
-    density.resize(n, 0.0);
-    volume.resize(n, 0.0);
-    pressure.resize(n, 0.0);
+  // Every per-point array, listed once: f(name, array) (resize, reorder, memory count,
+  // and checkpoints, packing and migration).
+  template <typename F>
+  void for_each_field(F&& f) {
+    f("global_id", global_id);
+    f("flags", flags);
+    f("position", position);
+    f("velocity", velocity);
+    f("mass", mass);
+    f("density", density);
+    f("volume", volume);
+    f("pressure", pressure);
+  }
+  template <typename F>
+  void for_each_field(F&& f) const {
+    const_cast<FluidPoints&>(*this).for_each_field(
+        [&f](const char* name, const auto& values) { f(name, values); });
   }
 
+  // New entries are zero.
+  void resize(std::size_t n);
   // V = m / rho for every point.
   void update_volumes();
   // Reorders every array by `order` (new index k holds old point order[k]).

@@ -13,9 +13,9 @@ bool relaxes(std::uint8_t flags) { return !(flags & (kRigid | kFictitious)); }
 }  // namespace
 
 template <int D>
-Residual static_residual(const PointStore<D>& points, std::size_t real_count) {
+Residual static_residual(const PointStore<D>& points) {
   double force2 = 0, load2 = 0;
-  const long n = static_cast<long>(real_count);
+  const long n = static_cast<long>(points.owned);
 #pragma omp parallel for reduction(+ : force2, load2) schedule(static)
   for (long i = 0; i < n; ++i) {
     if (!relaxes(points.flags[i])) continue;
@@ -45,10 +45,10 @@ DynamicRelaxation<D>::DynamicRelaxation(const std::vector<double>& stiffness, do
 }
 
 template <int D>
-void DynamicRelaxation<D>::update_velocity(PointStore<D>& points, std::size_t real_count) {
-  const long n = static_cast<long>(real_count);
+void DynamicRelaxation<D>::update_velocity(PointStore<D>& points) {
+  const long n = static_cast<long>(points.owned);
   if (!started_) {
-    previous_force_.assign(real_count, Vec<D>::Zero());
+    previous_force_.assign(points.owned, Vec<D>::Zero());
     started_ = true;
     damping_ = 0;
 #pragma omp parallel for schedule(static)
@@ -88,8 +88,8 @@ void DynamicRelaxation<D>::update_velocity(PointStore<D>& points, std::size_t re
   }
 }
 
-template Residual static_residual<2>(const PointStore<2>&, std::size_t);
-template Residual static_residual<3>(const PointStore<3>&, std::size_t);
+template Residual static_residual<2>(const PointStore<2>&);
+template Residual static_residual<3>(const PointStore<3>&);
 template class DynamicRelaxation<2>;
 template class DynamicRelaxation<3>;
 

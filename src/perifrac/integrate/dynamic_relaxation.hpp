@@ -22,7 +22,7 @@ struct Residual {
 };
 
 template <int D>
-Residual static_residual(const PointStore<D>& points, std::size_t real_count);
+Residual static_residual(const PointStore<D>& points);
 
 // ||F|| / ||L||; with nothing loading or holding the body (||L|| = 0, e.g. a free body
 // relaxing from a pre-strain), ||F|| over `initial_force_norm`, the ||F|| of iteration 0.
@@ -42,7 +42,7 @@ class DynamicRelaxation {
   // from the Rayleigh quotient of the local stiffness, then
   //   V^{n+1/2} = ((2 - c^n) V^{n-1/2} + 2 F^n / lambda) / (2 + c^n)   (V^{1/2} = F^0 / 2 lambda),
   // written into points.velocity. The caller moves the points by V (unit step).
-  void update_velocity(PointStore<D>& points, std::size_t real_count);
+  void update_velocity(PointStore<D>& points);
 
   double damping() const { return damping_; }
   const std::vector<double>& density() const { return lambda_; }

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "perifrac/io/field_registry.hpp"
+#include "perifrac/model/field_registry.hpp"
 
 namespace perifrac {
 

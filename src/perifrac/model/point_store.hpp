@@ -21,6 +21,9 @@ inline std::uint8_t fixed_flag(int component) {
   return static_cast<std::uint8_t>(kFixedX << component);
 }
 
+// Points [0, owned) are this process's own; [owned, size()) are ghosts, copies whose
+// state a GhostSync (model/ghost_sync.hpp) brings up to date at the step plan's sync
+// points: today the mirror images at symmetry planes, under MPI also other ranks' points.
 template <int D>
 struct PointStore {
   // Identity. global_id survives reordering (and, later, migration between ranks).
@@ -41,25 +44,38 @@ struct PointStore {
   std::vector<double> dilatation;
   std::vector<double> weighted_volume;  // m
 
-  std::size_t size() const { return reference.size(); }
+  std::size_t owned = 0;
 
-  void resize(std::size_t n) {
-    global_id.resize(n);
-    body.resize(n);
-    material.resize(n);
-    flags.resize(n, 0);
-    reference.resize(n, Vec<D>::Zero());
-    position.resize(n, Vec<D>::Zero());
-    velocity.resize(n, Vec<D>::Zero());
-    force.resize(n, Vec<D>::Zero());
-    internal_force.resize(n, Vec<D>::Zero());
-    volume.resize(n, 0.0);
-    density.resize(n, 0.0);
-    damage.resize(n, 0.0);
-    dilatation.resize(n, 0.0);
-    weighted_volume.resize(n, 0.0);
+  std::size_t size() const { return reference.size(); }
+  std::size_t ghosts() const { return size() - owned; }
+
+  // Every per-point array, listed once: f(name, array). Resizing, reordering, the memory
+  // count (and checkpoints, packing and migration) walk this list.
+  template <typename F>
+  void for_each_field(F&& f) {
+    f("global_id", global_id);
+    f("body", body);
+    f("material", material);
+    f("flags", flags);
+    f("reference", reference);
+    f("position", position);
+    f("velocity", velocity);
+    f("force", force);
+    f("internal_force", internal_force);
+    f("volume", volume);
+    f("density", density);
+    f("damage", damage);
+    f("dilatation", dilatation);
+    f("weighted_volume", weighted_volume);
+  }
+  template <typename F>
+  void for_each_field(F&& f) const {
+    const_cast<PointStore&>(*this).for_each_field(
+        [&f](const char* name, const auto& values) { f(name, values); });
   }
 
+  // New entries are zero.
+  void resize(std::size_t n);
   // Reorders every array by `order` (new index k holds old point order[k]).
   void permute(const std::vector<Index>& order);
 

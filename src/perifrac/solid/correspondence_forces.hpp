@@ -40,6 +40,10 @@ class CorrespondenceForces {
   void energy_density(const PointStore<D>& points, const BondFamilies& bonds,
                       std::vector<double>& out) const;
 
+  // The zero-energy-mode control's bond stiffness 2 G_s c omega / |xi| (stable step).
+  static double stabilization_stiffness(const MaterialLaw& law, double w, double r0) {
+    return 2.0 * law.stabilization * law.pmb_c * w / r0;
+  }
   bool active() const { return !F_.empty(); }
   // Of the last state_pass; identity / zero for points of other models.
   const Mat<D>& deformation_gradient(Index i) const { return F_[i]; }

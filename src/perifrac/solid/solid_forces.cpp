@@ -3,11 +3,13 @@
 #include <cmath>
 
 #include "perifrac/solid/bond_breaking.hpp"
+#include "perifrac/solid/lps_model.hpp"
+#include "perifrac/solid/pmb_model.hpp"
 
 namespace perifrac {
 
 template <int D>
-long SolidForces<D>::compute(PointStore<D>& points, BondFamilies& bonds, bool allow_breaking) {
+long SolidForces<D>::state_pass(PointStore<D>& points, BondFamilies& bonds, bool allow_breaking) {
   const long n = static_cast<long>(points.size());
   coeff_a_.resize(n);
   coeff_b_.resize(n);
@@ -17,9 +19,9 @@ long SolidForces<D>::compute(PointStore<D>& points, BondFamilies& bonds, bool al
   const double* V = points.volume.data();
   const std::uint8_t* flags = points.flags.data();
   long broken = 0;
-  const bool any_correspondence = has_correspondence();
+  any_correspondence_ = has_correspondence();
 
-  // Pass 1: bond breaking and dilatation (correspondence: its own pass below).
+  // Bond breaking and the dilatation sum (correspondence: its own pass below).
 #pragma omp parallel for schedule(static) reduction(+ : broken)
   for (long i = 0; i < n; ++i) {
     const std::int64_t begin = bonds.offset[i], end = bonds.offset[i + 1];
@@ -53,28 +55,39 @@ long SolidForces<D>::compute(PointStore<D>& points, BondFamilies& bonds, bool al
     if (broken_here) damage_dirty_[i] = 1;
     broken += broken_here;
     const double m = points.weighted_volume[i];
-    if (law.model == SolidModel::lps) {
-      const double theta = m > 0 ? law.dilatation_factor * theta_sum / m : 0.0;
-      points.dilatation[i] = theta;
-      coeff_a_[i] = m > 0 ? law.lps_a * theta / m : 0.0;
-      coeff_b_[i] = m > 0 ? law.lps_b / m : 0.0;
-    } else {
-      points.dilatation[i] = m > 0 ? law.dilatation_factor * theta_sum / m : 0.0;
-      coeff_a_[i] = 0;
-      coeff_b_[i] = law.pmb_c;
-    }
+    const auto store = [&](const auto& state) {
+      points.dilatation[i] = state.dilatation;
+      coeff_a_[i] = state.coeff_a;
+      coeff_b_[i] = state.coeff_b;
+    };
+    if (law.model == SolidModel::lps)
+      store(lps::point_state(law, theta_sum, m));
+    else
+      store(pmb::point_state(law, theta_sum, m));
   }
 
-  if (any_correspondence) broken += correspondence_.state_pass(points, bonds, allow_breaking, damage_dirty_);
+  if (any_correspondence_)
+    broken += correspondence_.state_pass(points, bonds, allow_breaking, damage_dirty_);
+  return broken;
+}
 
+template <int D>
+void SolidForces<D>::copy_state_to_images(PointStore<D>& points) {
   for (const auto& [fictitious, source] : mirrors_) {
     coeff_a_[fictitious] = coeff_a_[source];
     coeff_b_[fictitious] = coeff_b_[source];
     points.dilatation[fictitious] = points.dilatation[source];
   }
-  if (any_correspondence) correspondence_.copy_mirrors(mirrors_, mirror_signs_);
+  if (any_correspondence_) correspondence_.copy_mirrors(mirrors_, mirror_signs_);
+}
 
-  // Pass 2: force density  f_i = sum_j (t_ij + t_ji) n V_j  over intact bonds.
+template <int D>
+void SolidForces<D>::force_pass(PointStore<D>& points, const BondFamilies& bonds) {
+  const long n = static_cast<long>(points.size());
+  const auto* X = points.reference.data();
+  const auto* y = points.position.data();
+  const double* V = points.volume.data();
+  // f_i = sum_j (t_ij + t_ji) Y/|Y| V_j over intact bonds.
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     if (laws_[points.material[i]].model == SolidModel::correspondence) continue;
@@ -91,15 +104,47 @@ long SolidForces<D>::compute(PointStore<D>& points, BondFamilies& bonds, bool al
         const double r0 = (X[j] - X[i]).norm();
         const double e = r - r0;
         const double w = bonds.weight[k];
-        const double t = pmb ? b_i * w * e / r0
-                             : w * ((a_i + coeff_a_[j]) * r0 + (b_i + coeff_b_[j]) * e);
+        const double t = pmb ? pmb::bond_force(w, r0, e, b_i)
+                             : lps::bond_force(w, r0, e, a_i, coeff_a_[j], b_i, coeff_b_[j]);
         f += (t * V[j] / r) * Y;
       }
     }
     points.internal_force[i] = f;
   }
-  if (any_correspondence) correspondence_.force_pass(points, bonds);
-  return broken;
+  if (any_correspondence_) correspondence_.force_pass(points, bonds);
+}
+
+template <int D>
+std::vector<double> SolidForces<D>::point_stiffness(const PointStore<D>& points,
+                                                    const BondFamilies& bonds) const {
+  // PMB c omega / |xi|; LPS omega (B/m_i + B/m_j + |A| D / m_i); correspondence: the LPS
+  // bound of the same elastic constants plus the stabilisation, 2 G_s c omega / |xi|
+  // (docs/models.md, "Correspondence").
+  const long n = static_cast<long>(points.size());
+  std::vector<double> out(points.size(), 0.0);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    const std::int64_t begin = bonds.offset[i], end = bonds.offset[i + 1];
+    if (begin == end) continue;
+    const MaterialLaw& law = laws_[points.material[i]];
+    double stiffness = 0;
+    for (std::int64_t k = begin; k < end; ++k) {
+      const Index j = bonds.partner[k];
+      const double r0 = (points.reference[j] - points.reference[i]).norm();
+      double c = 0;
+      if (law.model == SolidModel::pmb) {
+        c = pmb::bond_stiffness(law, bonds.weight[k], r0);
+      } else {
+        c = lps::bond_stiffness(law, laws_[points.material[j]], bonds.weight[k],
+                                points.weighted_volume[i], points.weighted_volume[j]);
+        if (law.model == SolidModel::correspondence)
+          c += CorrespondenceForces<D>::stabilization_stiffness(law, bonds.weight[k], r0);
+      }
+      stiffness += c * points.volume[j];
+    }
+    out[i] = stiffness;
+  }
+  return out;
 }
 
 template <int D>
@@ -124,17 +169,12 @@ void SolidForces<D>::energy_density(const PointStore<D>& points, const BondFamil
       const double r0 = (X[j] - X[i]).norm();
       const double e = (y[j] - y[i]).norm() - r0;
       const double w = bonds.weight[k];
-      if (law.model == SolidModel::pmb) {
-        sum += 0.25 * law.pmb_c * w * e * e / r0 * points.volume[j];
-      } else {
-        const double ed = e - theta * r0 / law.dilatation_factor;
-        sum += w * ed * ed * points.volume[j];
-      }
+      if (law.model == SolidModel::pmb)
+        sum += pmb::bond_energy(law, w, r0, e) * points.volume[j];
+      else
+        sum += lps::bond_energy_term(law, w, r0, e, theta) * points.volume[j];
     }
-    if (law.model == SolidModel::pmb)
-      out[i] = sum;
-    else
-      out[i] = m > 0 ? 0.5 * law.dilatation_modulus * theta * theta + 0.5 * law.lps_b / m * sum : 0.0;
+    out[i] = law.model == SolidModel::pmb ? sum : lps::energy_density(law, sum, theta, m);
   }
   if (correspondence_.active()) correspondence_.energy_density(points, bonds, out);
 }

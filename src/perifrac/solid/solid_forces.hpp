@@ -1,8 +1,12 @@
 #pragma once
-// The bond loops of the total-Lagrangian solid (LPS and PMB; the correspondence
-// passes live in correspondence_forces and are called from here). The constitutive
-// constants come from MaterialLaw; the dispatch on the model happens once per
-// point, never per bond.
+// The bond loops of the total-Lagrangian solid. The laws live one model a file:
+// lps_model.hpp, pmb_model.hpp (their per-bond formulas, called from these loops) and
+// correspondence_forces (its own passes, called from here). The constitutive constants come
+// from MaterialLaw; the dispatch on the model happens once per point, never per bond.
+//
+// Two passes with a sync point between them (the step plan, app/step_plan.hpp): the state
+// pass (bond breaking, dilatation, the force-state coefficients) and the force pass, which
+// reads its partners' state, images and (under MPI) ghosts included.
 #include <vector>
 
 #include "perifrac/model/point_store.hpp"
@@ -18,9 +22,24 @@ class SolidForces {
   SolidForces(const std::vector<MaterialLaw>& laws, int dimension)
       : laws_(laws), dimension_(dimension), correspondence_(laws) {}
 
-  // Breaks overstretched bonds (when allowed), computes the dilatation and
-  // writes points.internal_force. Returns the number of bond halves broken.
-  long compute(PointStore<D>& points, BondFamilies& bonds, bool allow_breaking);
+  // Pass 1: breaks overstretched bonds (when allowed), computes the dilatation and the
+  // force-state coefficients of every point with bonds. Returns the bond halves broken.
+  long state_pass(PointStore<D>& points, BondFamilies& bonds, bool allow_breaking);
+  // Sync point "solid state": each mirror image takes its root's state (set_mirrors).
+  void copy_state_to_images(PointStore<D>& points);
+  // Pass 2: points.internal_force from the intact bonds and the state of both ends.
+  void force_pass(PointStore<D>& points, const BondFamilies& bonds);
+  // The three in order, for callers without a step plan (tests, benchmarks).
+  long compute(PointStore<D>& points, BondFamilies& bonds, bool allow_breaking) {
+    const long broken = state_pass(points, bonds, allow_breaking);
+    copy_state_to_images(points);
+    force_pass(points, bonds);
+    return broken;
+  }
+
+  // S_i = sum_j C_ij V_j, C_ij the bond's stiffness d(pair force density)/d(extension):
+  // the bound behind the stable step and the ADR density (contact adds its own).
+  std::vector<double> point_stiffness(const PointStore<D>& points, const BondFamilies& bonds) const;
 
   // Fictitious mirror points have no bonds; their per-point state (dilatation and
   // the force-state coefficients, invariant under reflection) is that of their
@@ -55,8 +74,10 @@ class SolidForces {
  private:
   const std::vector<MaterialLaw>& laws_;
   int dimension_;
+  // The force-state coefficients of pass 1, per point (images: their root's).
   std::vector<double> coeff_a_;  // LPS: A theta / m
   std::vector<double> coeff_b_;  // LPS: B / m;  PMB: c
+  bool any_correspondence_ = false;
   std::vector<std::uint8_t> damage_dirty_;
   std::vector<std::pair<Index, Index>> mirrors_;
   std::vector<Vec<D>> mirror_signs_;

@@ -1,4 +1,4 @@
-#include "perifrac/coupling/fluid_inflow.hpp"
+#include "perifrac/fluid/fluid_inflow.hpp"
 
 #include <fmt/format.h>
 
@@ -8,23 +8,22 @@
 #include <numbers>
 
 #include "perifrac/core/error.hpp"
-#include "perifrac/coupling/fluid_solid_step.hpp"
 
 namespace perifrac {
 
 namespace {
 
-// The shortest lattice translation along `n` (the lattice of CaseSpec: spacing, 2D
+// The shortest lattice translation along `n` (the fluid's lattice: spacing, 2D
 // rotation): a slab of that thickness repeats exactly, so copies of it continue the
 // buffer's lattice without gaps or overlaps. 0 if no translation within 8 spacings is
 // parallel to n (a direction off the lattice).
 template <int D>
-double lattice_period(const CaseSpec& spec, const Vec<D>& n) {
-  Mat<D> basis = spec.spacing * Mat<D>::Identity();  // columns: lattice vectors
+double lattice_period(const FluidSetup& setup, const Vec<D>& n) {
+  Mat<D> basis = setup.spacing * Mat<D>::Identity();  // columns: lattice vectors
   if constexpr (D == 2) {
-    const double a = spec.lattice_angle_deg * std::numbers::pi / 180.0;
+    const double a = setup.lattice_angle_deg * std::numbers::pi / 180.0;
     basis << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
-    basis *= spec.spacing;
+    basis *= setup.spacing;
   }
   double best = 0;
   const int r = 8;
@@ -32,7 +31,7 @@ double lattice_period(const CaseSpec& spec, const Vec<D>& n) {
   for (;;) {
     const Vec<D> t = basis * c;
     const double along = t.dot(n);
-    if (along > 1e-9 * spec.spacing && (t - along * n).norm() < 1e-6 * spec.spacing &&
+    if (along > 1e-9 * setup.spacing && (t - along * n).norm() < 1e-6 * setup.spacing &&
         (best == 0 || along < best))
       best = along;
     int d = 0;
@@ -46,24 +45,24 @@ double lattice_period(const CaseSpec& spec, const Vec<D>& n) {
 }  // namespace
 
 template <int D>
-void FluidInflow<D>::setup(const CaseSpec& spec, FluidPoints<D>& points,
+void FluidInflow<D>::setup(const FluidSetup& setup, FluidPoints<D>& points,
                            const std::vector<int>& fluid_of_point, double cell_volume) {
   cell_volume_ = cell_volume;
   owner_.assign(points.size(), -1);
-  for (std::size_t f = 0; f < spec.fluids.size(); ++f) {
-    if (!spec.fluids[f].inflow) continue;
-    const InflowSpec& in = *spec.fluids[f].inflow;
+  for (std::size_t f = 0; f < setup.fluids.size(); ++f) {
+    if (!setup.fluids[f].inflow) continue;
+    const InflowSpec& in = *setup.fluids[f].inflow;
     auto fail = [&](const std::string& what) {
-      throw InputError(spec.file, in.source.line, in.source.column, in.source.key, what);
+      throw InputError(setup.file, in.source.line, in.source.column, in.source.key, what);
     };
     Inlet inlet;
-    inlet.name = spec.fluids[f].name;
+    inlet.name = setup.fluids[f].name;
     inlet.fluid = static_cast<int>(f);
     inlet.region = in.region;
     inlet.velocity = from3<D>(in.velocity);
     inlet.speed = inlet.velocity.norm();
     inlet.direction = inlet.velocity / inlet.speed;
-    inlet.period = lattice_period<D>(spec, inlet.direction);
+    inlet.period = lattice_period<D>(setup, inlet.direction);
     if (inlet.period <= 0)
       fail("inflow velocity is not along a lattice direction (new rows could not continue the "
            "fluid's lattice): give it along a lattice axis or diagonal");
@@ -80,10 +79,10 @@ void FluidInflow<D>::setup(const CaseSpec& spec, FluidPoints<D>& points,
     if (mine.empty())
       fail(fmt::format("inflow region of fluid '{}' holds none of its points (put it inside the "
                        "fluid's region, at the upstream end of the tube)", inlet.name));
-    if (hi - lo + inlet.period < spec.horizon() * (1 - 1e-9))
+    if (hi - lo + inlet.period < setup.horizon() * (1 - 1e-9))
       fail(fmt::format("inflow buffer of fluid '{}' is {:.4g} m thick along the velocity, less than "
                        "the horizon {:.4g} m: the first free point downstream would see a truncated "
-                       "buffer", inlet.name, hi - lo + inlet.period, spec.horizon()));
+                       "buffer", inlet.name, hi - lo + inlet.period, setup.horizon()));
     for (const Index i : mine) {
       owner_[i] = k;
       points.flags[i] |= kFluidPrescribed;
@@ -182,46 +181,7 @@ void FluidInflow<D>::values(const FluidPoints<D>& points, const std::vector<int>
   }
 }
 
-// FluidSolidStep's inflow hooks live here to keep fluid_solid_step.cpp to the coupling.
-template <int D>
-void FluidSolidStep<D>::apply_inflow(double dt) {
-  if (inflow_.empty() || inflow_.apply(points_, fluid_of_point_, dt) == 0) return;
-  for (std::size_t i = initial_position_.size(); i < points_.size(); ++i)
-    initial_position_.push_back(points_.position[i]);
-  fields_.resize(points_.size());
-  list_.invalidate();  // the candidate lists do not know the new points
-}
-
-// A prescribed point's velocity is the inflow's: the force the fluid puts on it must not
-// kick it, or the continuity (computed with the kicked velocity, before apply_inflow puts
-// it back) would see a piston that recoils from the fluid it pushes; the tube then failed
-// to compress (0.06 % density rise where the piston had swept 1.8 % of the volume).
-template <int D>
-void FluidSolidStep<D>::prescribe_inflow_forces() {
-  if (inflow_.empty()) return;
-  for (std::size_t i = 0; i < points_.size(); ++i)
-    if (points_.flags[i] & kFluidPrescribed) fields_.force[i] = Vec<D>::Zero();
-}
-
-template <int D>
-std::vector<std::string> FluidSolidStep<D>::inflow_columns() const {
-  return inflow_.columns();
-}
-
-template <int D>
-void FluidSolidStep<D>::inflow_values(std::vector<double>& row) const {
-  inflow_.values(points_, fluid_of_point_, row);
-}
-
 template class FluidInflow<2>;
 template class FluidInflow<3>;
-template void FluidSolidStep<2>::apply_inflow(double);
-template void FluidSolidStep<2>::prescribe_inflow_forces();
-template void FluidSolidStep<3>::prescribe_inflow_forces();
-template void FluidSolidStep<3>::apply_inflow(double);
-template std::vector<std::string> FluidSolidStep<2>::inflow_columns() const;
-template std::vector<std::string> FluidSolidStep<3>::inflow_columns() const;
-template void FluidSolidStep<2>::inflow_values(std::vector<double>&) const;
-template void FluidSolidStep<3>::inflow_values(std::vector<double>&) const;
 
 }  // namespace perifrac

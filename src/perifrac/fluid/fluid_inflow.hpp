@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "perifrac/spec/case_spec.hpp"
+#include "perifrac/fluid/fluid_setup.hpp"
 #include "perifrac/fluid/fluid_store.hpp"
 
 namespace perifrac {
@@ -21,7 +21,7 @@ class FluidInflow {
  public:
   struct Inlet {
     std::string name;    // the fluid's name (series columns)
-    int fluid = 0;       // index into CaseSpec::fluids
+    int fluid = 0;       // index into FluidSetup::fluids
     RegionPtr region;
     Vec<D> velocity = Vec<D>::Zero();
     Vec<D> direction = Vec<D>::Zero();  // unit vector along the velocity
@@ -39,7 +39,7 @@ class FluidInflow {
   // if the region holds no point of its fluid, is thinner than the horizon along the
   // velocity (the first free point would lack a full family of buffer points), or the
   // velocity is not along a lattice direction (no period P to repeat the slab by).
-  void setup(const CaseSpec& spec, FluidPoints<D>& points, const std::vector<int>& fluid_of_point,
+  void setup(const FluidSetup& setup, FluidPoints<D>& points, const std::vector<int>& fluid_of_point,
              double cell_volume);
   bool empty() const { return inlets_.empty(); }
   // After the drift of a step of dt (velocities kicked by the fluid force, positions

@@ -1,4 +1,4 @@
-#include "perifrac/neighbors/bond_builder.hpp"
+#include "perifrac/solid/bond_builder.hpp"
 
 #include <cmath>
 #include <algorithm>

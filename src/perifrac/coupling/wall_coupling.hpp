@@ -1,0 +1,93 @@
+#pragma once
+// The fluid-solid wall coupling (paper §3, NOTES §3, docs/coupling.md): every solid point
+// within a horizon of a fluid point is a wall neighbour of it, weighted by its intact share
+// 1 - damage (Eq. 32), so fluid enters where bonds break. It adds the walls' terms to the
+// fluid's shape tensor, velocity gradient, Shepard filter and forces, and gives the solid
+// the reaction. Configured by options, not by the case: which wall model, slip, whether
+// walls are at rest (a static solve), whether mirror images are walls.
+#include <utility>
+#include <vector>
+
+#include "perifrac/fluid/fluid_system.hpp"
+#include "perifrac/geometry/region.hpp"
+#include "perifrac/model/point_store.hpp"
+#include "perifrac/neighbors/csr_transpose.hpp"
+#include "perifrac/neighbors/wall_neighbors.hpp"
+
+namespace perifrac {
+
+struct WallCouplingOptions {
+  bool adami = true;          // Adami et al. (2012) wall pressure; false: the paper's walls
+  bool free_slip = false;     // false: no slip
+  bool mirror_walls = true;   // images of the solid at symmetry planes are walls where uncovered
+  // The solid's force is a residual of fictitious relaxation (static solver), not an
+  // acceleration: the walls count as at rest in the wall pressure.
+  bool walls_at_rest = false;
+};
+
+template <int D>
+class WallCoupling {
+ public:
+  WallCoupling(const FluidSystem<D>& fluid, WallCouplingOptions options);
+
+  // The symmetry planes' images (image index, real root): an image's intact share is its
+  // root's.
+  void set_mirror_roots(const std::vector<std::pair<Index, Index>>& roots);
+
+  // --- Phases, in the order the step plan calls them ---
+  // Wall families at the current configuration (a Verlet list filtered anew), their
+  // weights omega (1 - damage) V_w, and the transpose per solid point. Solid points
+  // [0, solid.owned) take part, and with mirror_walls the uncovered images beyond.
+  void build_families(const FluidSystem<D>& fluid, const PointStore<D>& solid);
+  // Adami: p_w, rho_w, vbar_w extrapolated from the fluid (uses solid.force of the last
+  // evaluation as the wall's acceleration).
+  void wall_pressures(const FluidSystem<D>& fluid, const PointStore<D>& solid);
+  // Shepard filter's wall terms of fluid point i (FluidSystem::shepard_filter).
+  void add_shepard_sums(Index i, double& sum_mass, double& sum_volume) const {
+    for (std::int64_t k = offset()[i]; k < offset()[i + 1]; ++k) {
+      sum_mass += wall_weight_[k] * wall_rho_[partner()[k]];
+      sum_volume += wall_weight_[k];
+    }
+  }
+  void add_shape(FluidSystem<D>& fluid, const PointStore<D>& solid) const;
+  void add_velocity_gradient(FluidSystem<D>& fluid, const PointStore<D>& solid,
+                             bool density_gradient = false) const;
+  // The wall forces on the fluid points and the reaction on the solid points.
+  void forces(FluidSystem<D>& fluid, const PointStore<D>& solid);
+  // solid.force += the reaction force density of the last forces().
+  void add_reaction(PointStore<D>& solid) const;
+  // A fluid point with a wall neighbour (of the last build_families()).
+  bool has_wall(Index i) const {
+    return static_cast<std::size_t>(i + 1) < offset().size() && offset()[i + 1] > offset()[i];
+  }
+  // Fluid points within dx/2 of an intact solid point or inside one of `rigid_regions`
+  // (a leak through a wall).
+  long penetrations(const FluidSystem<D>& fluid, const PointStore<D>& solid,
+                    const std::vector<RegionPtr>& rigid_regions) const;
+
+  std::size_t bytes() const { return walls_.bytes(); }
+
+ private:
+  const std::vector<std::int64_t>& offset() const { return walls_.family().offset; }
+  const std::vector<Index>& partner() const { return walls_.family().partner; }
+  // The wall weight's share 1 - damage of solid point w (an image: that of its root).
+  double wall_intact(const PointStore<D>& solid, Index w) const;
+
+  WallCouplingOptions options_;
+  FluidMaterial material_;
+  double dx_ = 0;
+  Vec<D> gravity_ = Vec<D>::Zero();
+  WallVerletList<D> walls_;
+  std::vector<double> wall_weight_;      // omega (1 - damage) V_w: the weight in M, L and forces
+  std::vector<Vec<D>> wall_pair_force_;  // force on the fluid point from this wall pair [N]
+  // The wall families per solid point: bond k and fluid point i, ascending i.
+  CsrTranspose wall_t_;
+  // Per solid point (indexed like the solid store), valid where touched.
+  std::vector<double> wall_p_, wall_rho_, wall_den_;
+  std::vector<Vec<D>> wall_vbar_;
+  std::vector<Vec<D>> reaction_;  // force density on solid points [N/m^3]
+  std::size_t solid_count_ = 0;
+  std::vector<Index> root_of_;  // per solid index: the root of an image, else -1
+};
+
+}  // namespace perifrac
