@@ -12,6 +12,7 @@
 #include "perifrac/core/error.hpp"
 #include "perifrac/io/case_elastic.hpp"
 #include "perifrac/io/case_reader.hpp"
+#include "bad_input_support.hpp"
 
 namespace perifrac {
 namespace {
@@ -796,27 +797,7 @@ TEST(CaseReader, SurfaceDensityFloor) {
 
 // ---- tests/bad_input: every file must fail where its first line says. ----
 
-struct BadInput {
-  fs::path path;
-  int line = 0;
-  std::string key;  // empty: the error names no key
-};
-
-std::vector<BadInput> bad_inputs() {
-  std::vector<BadInput> out;
-  for (const auto& entry : fs::directory_iterator(fs::path(PERIFRAC_SOURCE_DIR) / "tests/bad_input")) {
-    BadInput bad;
-    bad.path = entry.path();
-    std::ifstream in(entry.path());
-    std::string first, tag;
-    std::getline(in, first);
-    std::istringstream header(first);
-    header >> tag >> tag >> bad.line >> bad.key;  // "# expect: LINE [KEY]"
-    out.push_back(bad);
-  }
-  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.path < b.path; });
-  return out;
-}
+using bad_input::BadInput;
 
 class BadInputFile : public testing::TestWithParam<BadInput> {};
 
@@ -839,15 +820,17 @@ TEST_P(BadInputFile, FailsAtTheExpectedLineAndKey) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(CaseReader, BadInputFile, testing::ValuesIn(bad_inputs()),
+INSTANTIATE_TEST_SUITE_P(CaseReader, BadInputFile, testing::ValuesIn(bad_input::files("bad_input")),
                          [](const testing::TestParamInfo<BadInput>& param) {
-                           std::string name = param.param.path.stem().string();
-                           for (char& c : name)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return name;
+                           return bad_input::test_name(param.param);
                          });
 
-TEST(CaseReader, EnoughBadInputs) { EXPECT_GE(bad_inputs().size(), 15u); }
+// Every file of tests/bad_input is a test above (not only some of them).
+TEST(CaseReader, EveryBadInputIsChecked) {
+  const int files = bad_input::entries("bad_input");
+  EXPECT_GT(files, 0);
+  EXPECT_EQ(bad_input::tests_in_suite("CaseReader/BadInputFile"), files);
+}
 
 }  // namespace
 }  // namespace perifrac

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "bad_input_support.hpp"
+
 namespace perifrac {
 namespace {
 
@@ -115,47 +117,53 @@ std::vector<fs::path> files_in(const fs::path& dir, const std::string& extension
   return files;
 }
 
-// ---- every tests/bad_input file: exit 2, FILE:LINE: on stderr, no output folder ----
+// ---- every tests/bad_input and tests/bad_input_setup file: exit 2, its message on stderr
+// (FILE:LINE:COL: error: ..., with "(key: KEY...)" where the file names a key), no output
+// folder ----
 
-struct BadFile {
-  fs::path path;
-  int line = 0;
-};
+using bad_input::BadInput;
 
-std::vector<BadFile> bad_files() {
-  std::vector<BadFile> out;
-  for (const fs::path& path : files_in(fs::path(PERIFRAC_SOURCE_DIR) / "tests/bad_input", ".yaml")) {
-    std::ifstream in(path);
-    std::string first, tag;
-    std::getline(in, first);
-    BadFile bad{path, 0};
-    std::istringstream(first) >> tag >> tag >> bad.line;  // "# expect: LINE [KEY]"
-    out.push_back(bad);
-  }
+std::vector<BadInput> bad_files() {
+  std::vector<BadInput> out = bad_input::files("bad_input");
+  for (const BadInput& bad : bad_input::files("bad_input_setup")) out.push_back(bad);
   return out;
 }
 
-class BadInputCommand : public ::testing::TestWithParam<BadFile> {};
+class BadInputCommand : public ::testing::TestWithParam<BadInput> {};
 
-TEST_P(BadInputCommand, ExitsTwoAndNamesTheLine) {
-  const BadFile& bad = GetParam();
+TEST_P(BadInputCommand, ExitsTwoWithItsMessage) {
+  const BadInput& bad = GetParam();
   ASSERT_GT(bad.line, 0) << bad.path << ": first line must be '# expect: LINE [KEY]'";
   TempDir dir;
   const Result r = perifrac({"run", bad.path.string(), "-o", (dir / "out").string()}, dir);
   EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_TRUE(contains(r.err, bad.path.string() + ":" + std::to_string(bad.line) + ":")) << r.err;
+  // The message is the first line of stderr: nothing is printed before the case is read
+  // and set up.
+  const std::string message = r.err.substr(0, r.err.find('\n'));
+  const std::string prefix = bad.path.string() + ":" + std::to_string(bad.line) + ":";
+  EXPECT_EQ(message.rfind(prefix, 0), 0u) << r.err;
+  EXPECT_TRUE(contains(message, ": error: ")) << r.err;
+  const std::size_t key = message.rfind(" (key: ");
+  if (bad.key.empty()) {
+    EXPECT_EQ(key, std::string::npos) << r.err;
+  } else {
+    ASSERT_NE(key, std::string::npos) << r.err;
+    EXPECT_TRUE(contains(message.substr(key), bad.key)) << r.err;
+  }
   EXPECT_FALSE(fs::exists(dir / "out")) << "a rejected case must not create its output folder";
 }
 
 INSTANTIATE_TEST_SUITE_P(Cli, BadInputCommand, ::testing::ValuesIn(bad_files()),
-                         [](const ::testing::TestParamInfo<BadFile>& param) {
-                           std::string name = param.param.path.stem().string();
-                           for (char& c : name)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return name;
+                         [](const ::testing::TestParamInfo<BadInput>& param) {
+                           return bad_input::test_name(param.param);
                          });
 
-TEST(Cli, FindsTheBadInputs) { EXPECT_GE(bad_files().size(), 15u); }
+// Every file of both folders is a test above (not only some of them).
+TEST(Cli, EveryBadInputIsChecked) {
+  const int files = bad_input::entries("bad_input") + bad_input::entries("bad_input_setup");
+  EXPECT_GT(bad_input::entries("bad_input_setup"), 0);
+  EXPECT_EQ(bad_input::tests_in_suite("Cli/BadInputCommand"), files);
+}
 
 TEST(Cli, CheckRejectsABadCase) {
   TempDir dir;
