@@ -14,6 +14,7 @@
 #include "perifrac/contact/contact_forces.hpp"
 #include "perifrac/core/error.hpp"
 #include "perifrac/io/case_reader.hpp"
+#include "brute_force_support.hpp"
 
 namespace perifrac {
 namespace {
@@ -285,12 +286,12 @@ void check_verlet_against_brute_force(bool self_contact, unsigned seed) {
       since = p.position;
       // Right after a build the list is exactly every pair within d + skin.
       EXPECT_EQ(contacts_from_list(list, p, c.distance + c.skin),
-                brute_force_contact_pairs(p, members, c.distance + c.skin, self_contact));
+                reference::brute_force_contact_pairs(p, members, c.distance + c.skin, self_contact));
     }
     EXPECT_EQ(list.builds(), expected_builds);
     // The list always holds every pair within d.
     EXPECT_EQ(contacts_from_list(list, p, c.distance),
-              brute_force_contact_pairs(p, members, c.distance, self_contact));
+              reference::brute_force_contact_pairs(p, members, c.distance, self_contact));
     for (std::size_t i = 0; i < at.size(); ++i) {  // random motion, a small step each
       if (p.flags[i] & kRigid) continue;
       Vec<D> dir;

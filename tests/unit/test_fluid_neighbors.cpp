@@ -6,6 +6,7 @@
 #include <random>
 
 #include "perifrac/neighbors/fluid_neighbors.hpp"
+#include "brute_force_support.hpp"
 #include "point_cloud_support.hpp"
 
 namespace perifrac {
@@ -26,10 +27,12 @@ std::vector<std::vector<Index>> sorted_families(const FluidFamily& f) {
 template <int D>
 void expect_matches_brute_force(const FluidFamily& family, const std::vector<Vec<D>>& p,
                                 double horizon) {
-  const FluidFamily brute = brute_force_family<D>(p, horizon);
+  const std::vector<std::vector<Index>> brute = reference::brute_force_families<D>(p, horizon);
   ASSERT_EQ(family.points(), p.size());
-  EXPECT_EQ(family.bonds(), brute.bonds());
-  EXPECT_EQ(sorted_families(family), sorted_families(brute));
+  std::size_t bonds = 0;
+  for (const auto& row : brute) bonds += row.size();
+  EXPECT_EQ(family.bonds(), bonds);
+  EXPECT_EQ(sorted_families(family), brute);
 }
 
 template <int D>

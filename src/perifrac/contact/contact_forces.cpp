@@ -236,29 +236,9 @@ void ContactForces<D>::add_stiffness(const PointStore<D>& points, std::vector<do
   }
 }
 
-template <int D>
-std::vector<std::pair<Index, Index>> brute_force_contact_pairs(const PointStore<D>& points,
-                                                              const std::vector<Index>& members,
-                                                              double radius, bool self_contact) {
-  std::vector<std::pair<Index, Index>> out;
-  for (std::size_t a = 0; a < members.size(); ++a)
-    for (std::size_t b = a + 1; b < members.size(); ++b) {
-      const Index i = std::min(members[a], members[b]), j = std::max(members[a], members[b]);
-      if (!may_touch(points, i, j, self_contact)) continue;
-      if ((points.position[j] - points.position[i]).squaredNorm() < radius * radius)
-        out.emplace_back(i, j);
-    }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 template class ContactVerletList<2>;
 template class ContactVerletList<3>;
 template class ContactForces<2>;
 template class ContactForces<3>;
-template std::vector<std::pair<Index, Index>> brute_force_contact_pairs<2>(
-    const PointStore<2>&, const std::vector<Index>&, double, bool);
-template std::vector<std::pair<Index, Index>> brute_force_contact_pairs<3>(
-    const PointStore<3>&, const std::vector<Index>&, double, bool);
 
 }  // namespace perifrac

@@ -120,11 +120,4 @@ class ContactForces {
   long max_pairs_ = 0;
 };
 
-// All pairs of `members` (as point indices, i < j) closer than `radius` that may touch by the
-// rules above (bonds ignored), by brute force (O(n^2)), for tests.
-template <int D>
-std::vector<std::pair<Index, Index>> brute_force_contact_pairs(const PointStore<D>& points,
-                                                              const std::vector<Index>& members,
-                                                              double radius, bool self_contact);
-
 }  // namespace perifrac

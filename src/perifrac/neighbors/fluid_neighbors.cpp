@@ -57,24 +57,7 @@ std::size_t FluidVerletList<D>::bytes() const {
          scratch_.bytes() + weights_.capacity() * sizeof(double);
 }
 
-template <int D>
-FluidFamily brute_force_family(const std::vector<Vec<D>>& positions, double radius) {
-  FluidFamily f;
-  const std::size_t n = positions.size();
-  f.offset.assign(n + 1, 0);
-  const double r2 = radius * radius;
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = 0; j < n; ++j)
-      if (j != i && (positions[j] - positions[i]).squaredNorm() <= r2)
-        f.partner.push_back(static_cast<Index>(j));
-    f.offset[i + 1] = static_cast<std::int64_t>(f.partner.size());
-  }
-  return f;
-}
-
 template class FluidVerletList<2>;
 template class FluidVerletList<3>;
-template FluidFamily brute_force_family<2>(const std::vector<Vec<2>>&, double);
-template FluidFamily brute_force_family<3>(const std::vector<Vec<3>>&, double);
 
 }  // namespace perifrac

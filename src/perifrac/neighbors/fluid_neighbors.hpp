@@ -76,9 +76,4 @@ class FluidVerletList {
   CandidateScratch scratch_;
 };
 
-// Families by brute force (O(n^2)), for tests: all j != i with |y_j - y_i|^2 <= radius^2,
-// partners in ascending order.
-template <int D>
-FluidFamily brute_force_family(const std::vector<Vec<D>>& positions, double radius);
-
 }  // namespace perifrac
