@@ -2,7 +2,7 @@
 // Builds small CaseSpecs in code, for tests that must not depend on the YAML reader.
 #include <memory>
 
-#include "perifrac/app/case_spec.hpp"
+#include "perifrac/spec/case_spec.hpp"
 
 namespace perifrac::testing {
 

@@ -58,6 +58,7 @@ double omega_dt(const CaseSpec& spec, int iterations) {
 }
 
 TEST(CorrespondenceStableStep, BoundCoversTheHighestFrequency) {
+  double r2_at_0_1 = 0;  // 2D omega = 1, G_s = 0.1: compared with LPS below
   for (double g : {0.0, 0.1, 1.0}) {
     const double r2 = omega_dt<2>(corr_case(2, Eigen::Vector3i(16, 16, 1), InfluenceKind::constant, g), 300);
     const double r2g = omega_dt<2>(corr_case(2, Eigen::Vector3i(16, 16, 1), InfluenceKind::gaussian, g), 300);
@@ -65,6 +66,7 @@ TEST(CorrespondenceStableStep, BoundCoversTheHighestFrequency) {
     std::printf("  G_s = %.1f: omega_max dt_stable = %.3f (2D omega = 1), %.3f (2D Gaussian), %.3f (3D omega = 1)\n",
                 g, r2, r2g, r3);
     RecordProperty(fmt::format("omega_dt_2d_G{:.1f}", g), fmt::format("{:.3f}", r2));
+    if (g == 0.1) r2_at_0_1 = r2;
     EXPECT_LT(r2, 2.0);
     EXPECT_LT(r2g, 2.0);
     EXPECT_LT(r3, 2.0);
@@ -73,8 +75,17 @@ TEST(CorrespondenceStableStep, BoundCoversTheHighestFrequency) {
       omega_dt<2>(corr_case(2, Eigen::Vector3i(16, 16, 1), InfluenceKind::gaussian, 0.1, 0.45), 300);
   std::printf("  G_s = 0.1, nu = 0.45: omega_max dt_stable = %.3f (2D Gaussian)\n", nearly_incompressible);
   EXPECT_LT(nearly_incompressible, 2.0);
+  // The comparison: the correspondence bound is LPS's bond stiffness with the same constants
+  // plus the (non-negative) control term, for a body with the same continuum moduli. So the
+  // LPS bound must itself cover LPS's highest frequency (the same Verlet limit 2), and at a
+  // small control (G_s = 0.1, same block, same omega = 1) the correspondence bound can be no
+  // less conservative than LPS's (docs/models.md, "Stable step").
   CaseSpec lps = block_case(2, Eigen::Vector3i(16, 16, 1), 1e-3, SolidModel::lps, InfluenceKind::constant, 0.25);
-  std::printf("  for comparison, LPS 2D omega = 1: omega_max dt_stable = %.3f\n", omega_dt<2>(lps, 300));
+  const double r_lps = omega_dt<2>(lps, 300);
+  std::printf("  for comparison, LPS 2D omega = 1: omega_max dt_stable = %.3f\n", r_lps);
+  RecordProperty("omega_dt_2d_lps", fmt::format("{:.3f}", r_lps));
+  EXPECT_LT(r_lps, 2.0);
+  EXPECT_LE(r2_at_0_1, r_lps);
 }
 
 // A quarter of a block with symmetry planes x = 0 and y = 0 (images of images fill the
