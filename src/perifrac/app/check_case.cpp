@@ -1,0 +1,59 @@
+// `perifrac check`: reads the case, builds it and prints what a run would hold (points,
+// bonds, fluid, materials, time step, contact, memory) without running it.
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "perifrac/app/commands.hpp"
+#include "perifrac/app/exit_codes.hpp"
+#include "perifrac/app/fracture_report.hpp"
+#include "perifrac/app/simulation.hpp"
+
+namespace perifrac {
+
+namespace {
+
+template <int D>
+int check_dimension(const CaseSpec& spec) {
+  Simulation<D> sim(spec);
+  fmt::print("case: {} ({}D{})\n", spec.file, D,
+             D == 2 ? fmt::format(", plane strain, thickness {} m", spec.thickness) : "");
+  fmt::print("spacing {:.6g} m, horizon {:.6g} m ({} x spacing)\n", spec.spacing, spec.horizon(),
+             spec.horizon_factor);
+  for (const auto& body : sim.body_summaries())
+    fmt::print("body {:<16} {:>10} points {:>12} bonds\n", body.name, body.points, body.bonds);
+  fmt::print("total            {:>10} points {:>12} bonds\n", sim.real_points(), sim.bond_pairs());
+  if (const auto* fluid = sim.fluid())
+    fmt::print("fluid points     {:>10} ({} fluids, wall model {}), fluid dt {:.6g} s\n",
+               fluid->points().size(), spec.fluids.size(),
+               spec.coupling.wall_model == CouplingSpec::WallModel::adami ? "adami" : "paper",
+               fluid->time_step());
+  if (sim.points().size() > sim.real_points())
+    fmt::print("mirror images    {:>10} points (symmetry planes)\n", sim.points().size() - sim.real_points());
+  for (const auto& law : sim.laws())
+    fmt::print("material {}: critical stretch {}\n", law.name, fracture_description(law));
+  if (sim.is_static())
+    fmt::print("solver static (adaptive dynamic relaxation): tolerance {:.3g}, at most {} iterations\n",
+               spec.time.tolerance, spec.time.max_iterations);
+  else
+    fmt::print("stable dt {:.6g} s, dt {:.6g} s{}, {} steps\n", sim.stable_dt(), sim.dt(),
+               sim.dt() > sim.stable_dt() ? " (EXCEEDS the stable step)" : "", sim.total_steps());
+  if (const auto* contact = sim.contact())
+    fmt::print("contact: distance {:.6g} m, skin {:.6g} m, stiffness {} x micromodulus, self-contact {}\n",
+               contact->parameters().distance, contact->parameters().skin, spec.contact.stiffness,
+               spec.contact.self_contact ? "on" : "off");
+  fmt::print("estimated memory {:.1f} MiB ({:.0f} bytes per point)\n",
+             static_cast<double>(sim.memory_bytes()) / (1024.0 * 1024.0),
+             static_cast<double>(sim.memory_bytes()) / std::max<double>(1, static_cast<double>(sim.points().size())));
+  return 0;
+}
+
+}  // namespace
+
+int check_command(const RunOptions& options) {
+  return with_error_handling(options, [&](const CaseSpec& spec) {
+    return spec.dimension == 2 ? check_dimension<2>(spec) : check_dimension<3>(spec);
+  });
+}
+
+}  // namespace perifrac

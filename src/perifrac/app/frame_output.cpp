@@ -1,0 +1,81 @@
+// The frames of a run (frame_output.hpp): solid and fluid .vtu, the .pvd, apertures.
+#include "perifrac/app/frame_output.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <utility>
+
+#include "perifrac/core/error.hpp"
+#include "perifrac/io/atomic_file.hpp"
+
+namespace fs = std::filesystem;
+
+namespace perifrac {
+
+template <int D>
+FrameOutput<D>::FrameOutput(const Simulation<D>& sim, std::string out_dir, std::string stem)
+    : sim_(sim), out_(std::move(out_dir)), stem_(std::move(stem)),
+      pvd_((fs::path(out_) / (stem_ + ".pvd")).string()) {}
+
+template <int D>
+void FrameOutput<D>::prepare() {
+  (void)selected_fields();  // an unknown field name is bad input: fail before writing anything
+  for (const ApertureSpec& aperture : sim_.spec().apertures)  // bad input too: before writing
+    apertures_.emplace_back(sim_.spec(), aperture, sim_.points(), sim_.real_points());
+}
+
+template <int D>
+FieldRegistry FrameOutput<D>::selected_fields() const {
+  FieldRegistry all = sim_.output_fields();
+  const std::vector<std::string>& wanted = sim_.spec().output.fields;
+  if (wanted.empty()) return all;
+  FieldRegistry chosen;
+  for (const std::string& name : wanted) {
+    bool found = false;
+    for (const OutputField& field : all.fields)
+      if (field.name == name) {
+        chosen.add(field);
+        found = true;
+      }
+    if (!found) {
+      std::string known;
+      for (const OutputField& field : all.fields) known += (known.empty() ? "" : ", ") + field.name;
+      throw InputError(sim_.spec().file, 0, 0, "output.fields",
+                       "unknown output field '" + name + "' (fields: " + known + ")");
+    }
+  }
+  return chosen;
+}
+
+template <int D>
+void FrameOutput<D>::write() {
+  const auto& points = sim_.points();
+  // Mirror images are not written: the frame shows the real body.
+  const std::size_t count = sim_.real_points();
+  std::vector<double> xyz(count * 3, 0.0);
+  for (std::size_t i = 0; i < count; ++i)
+    for (int d = 0; d < D; ++d) xyz[3 * i + d] = points.position[i][d];
+  const std::string name = fmt::format("frames/{}_{:06d}.vtu", stem_, frames_++);
+  write_vtu((fs::path(out_) / name).string(), static_cast<long>(count), xyz,
+            selected_fields());
+  pvd_.add(sim_.time(), name, 0);
+  if (const auto* fluid = sim_.fluid()) {  // fluid points: a second file, part 1 of the timestep
+    const auto& fp = fluid->points();
+    std::vector<double> fxyz(fp.size() * 3, 0.0);
+    for (std::size_t i = 0; i < fp.size(); ++i)
+      for (int d = 0; d < D; ++d) fxyz[3 * i + d] = fp.position[i][d];
+    const std::string fname = fmt::format("frames/{}_fluid_{:06d}.vtu", stem_, frames_ - 1);
+    write_vtu((fs::path(out_) / fname).string(), static_cast<long>(fp.size()), fxyz,
+              fluid->output_fields());
+    pvd_.add(sim_.time(), fname, 1);
+  }
+  for (const auto& aperture : apertures_)  // the state of the latest frame
+    write_file_atomically((fs::path(out_) / ("aperture_" + aperture.name() + ".csv")).string(),
+                          aperture.csv(points, sim_.step_index(), sim_.time()));
+}
+
+template class FrameOutput<2>;
+template class FrameOutput<3>;
+
+}  // namespace perifrac

@@ -1,0 +1,69 @@
+// summary.json of a run (run_summary.hpp).
+#include "perifrac/app/run_summary.hpp"
+
+#include <omp.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "perifrac/app/fracture_report.hpp"
+#include "perifrac/io/atomic_file.hpp"
+
+namespace fs = std::filesystem;
+
+namespace perifrac {
+
+template <int D>
+void write_run_summary(const Simulation<D>& sim, const std::string& dir, const RunSummaryState& state) {
+  nlohmann::json summary;
+  summary["status"] = state.status;
+  if (!state.message.empty()) summary["message"] = state.message;
+  summary["dimension"] = D;
+  summary["points"] = sim.real_points();
+  summary["mirror_points"] = sim.points().size() - sim.real_points();
+  summary["bonds"] = sim.bond_pairs();
+  summary["steps"] = sim.step_index();
+  summary["dt"] = sim.dt();
+  summary["stable_dt"] = sim.stable_dt();
+  summary["time"] = sim.time();
+  summary["horizon"] = sim.spec().horizon();
+  summary["wall_seconds"] = state.wall_seconds;
+  summary["threads"] = omp_get_max_threads();
+  summary["point_steps_per_second"] =
+      state.wall_seconds > 0
+          ? static_cast<double>(sim.real_points()) * static_cast<double>(sim.step_index()) / state.wall_seconds
+          : 0.0;
+  summary["memory_bytes"] = sim.memory_bytes();
+  if (const auto* fluid = sim.fluid()) {
+    summary["fluid_points"] = fluid->points().size();
+    summary["fluid_dt"] = fluid->time_step();
+  }
+  summary["solver"] = sim.is_static() ? "static" : "dynamic";
+  if (sim.is_static()) {
+    summary["iterations"] = sim.step_index();
+    summary["residual"] = state.residual;
+    summary["tolerance"] = sim.spec().time.tolerance;
+    summary["converged"] = state.converged;
+  }
+  summary["materials"] = fracture_json(sim.laws());
+  summary["max_damage"] = sim.max_damage();
+  summary["broken_bonds"] = sim.broken_bond_halves() / 2;
+  if (const auto* contact = sim.contact())
+    summary["contact"] = {{"rebuilds", contact->rebuilds()},
+                          {"candidate_pairs", contact->list().pairs()},
+                          {"max_pairs", contact->max_pairs_seen()},
+                          {"min_distance", contact->min_distance_seen()},
+                          {"distance", contact->parameters().distance},
+                          {"skin", contact->parameters().skin}};
+  summary["frames"] = state.frames;
+  nlohmann::json bodies = nlohmann::json::array();
+  for (const auto& body : sim.body_summaries())
+    bodies.push_back({{"name", body.name}, {"points", body.points}, {"bonds", body.bonds}});
+  summary["bodies"] = bodies;
+  write_file_atomically((fs::path(dir) / "summary.json").string(), summary.dump(2) + "\n");
+}
+
+template void write_run_summary<2>(const Simulation<2>&, const std::string&, const RunSummaryState&);
+template void write_run_summary<3>(const Simulation<3>&, const std::string&, const RunSummaryState&);
+
+}  // namespace perifrac
