@@ -6,16 +6,11 @@
 #include <iterator>
 #include <map>
 
+#include "perifrac/io/parameter_fields.hpp"
+
 namespace perifrac::case_detail {
 
 namespace {
-
-long non_negative_long(const CaseContext& ctx, const Entry& e) {
-  const long value = get_integer(ctx, e);
-  if (value < 0)
-    ctx.fail(e.value, e.path, fmt::format("{} must be >= 0, got {}", leaf_name(e.path), value));
-  return value;
-}
 
 // inflow: {region: REGION, velocity: [vx, vy(, vz)]} (docs/case-file.md, fluids).
 InflowSpec read_inflow(const CaseContext& ctx, const Entry& entry, RegionReader& regions,
@@ -23,8 +18,7 @@ InflowSpec read_inflow(const CaseContext& ctx, const Entry& entry, RegionReader&
   const MapView m(ctx, entry);
   InflowSpec in;
   in.region = regions.read(m.require("region"));
-  const Entry v = m.require("velocity");
-  in.velocity = get_vector(ctx, v, dimension);
+  const Entry v = *read_field(ctx, m, inflow_params(), "velocity", in, dimension);
   if (!(in.velocity.norm() > 0))
     ctx.fail(v.value, v.path, "inflow velocity must be nonzero (it sets the injection direction)");
   in.source = ctx.ref(entry.key, entry.path);
@@ -35,6 +29,7 @@ InflowSpec read_inflow(const CaseContext& ctx, const Entry& entry, RegionReader&
 
 void read_fluids(const CaseContext& ctx, const MapView& root, RegionReader& regions,
                  int dimension, const std::vector<std::string>& body_names, CaseSpec& spec) {
+  const Section<FluidSpec>& params = fluid_params();
   if (auto all = root.get("fluids")) {
     std::map<std::string, std::string> used;  // name -> path of its first use
     for (const std::string& b : body_names) used.emplace(b, "a body");
@@ -56,31 +51,24 @@ void read_fluids(const CaseContext& ctx, const MapView& root, RegionReader& regi
                    fmt::format("duplicate fluid name '{}' (also used by {})", f.name, it->second));
       }
       f.region = regions.read(m.require("region"));
-      f.rho0 = get_positive(ctx, m.require("rho0"));
-      f.sound_speed = get_positive(ctx, m.require("sound_speed"));
-      if (auto e = m.get("tait_exponent")) f.tait_exponent = get_positive(ctx, *e);
-      if (auto e = m.get("background_pressure")) f.background_pressure = get_number(ctx, *e);
-      if (auto e = m.get("viscosity")) f.viscosity = get_non_negative(ctx, *e);
-      if (auto e = m.get("hydrostatic_initial")) f.hydrostatic_initial = get_bool(ctx, *e);
-      if (auto e = m.get("hold_pressure")) {
-        f.hold_pressure = get_non_negative(ctx, *e);
+      for (const char* key : {"rho0", "sound_speed", "tait_exponent", "background_pressure",
+                              "viscosity", "hydrostatic_initial"})
+        read_field(ctx, m, params, key, f, dimension);
+      if (auto e = read_field(ctx, m, params, "hold_pressure", f, dimension)) {
         if (f.hydrostatic_initial)
           ctx.fail(e->value, e->path,
                    "hold_pressure and hydrostatic_initial exclude each other: a held fluid has "
                    "one pressure everywhere");
       }
-      if (auto e = m.get("C_PST")) f.shifting = get_non_negative(ctx, *e);
-      if (auto e = m.get("v_max")) f.v_max = get_non_negative(ctx, *e);
+      read_field(ctx, m, params, "C_PST", f, dimension);
+      read_field(ctx, m, params, "v_max", f, dimension);
       if (f.shifting > 0 && !(f.v_max > 0)) {
         const Entry e = *m.get("C_PST");
         ctx.fail(e.value, e.path, "C_PST > 0 needs v_max > 0 (the velocity scale of the shift)");
       }
-      if (auto e = m.get("C_l")) f.linear_viscosity = get_non_negative(ctx, *e);
-      if (auto e = m.get("C_q")) f.quadratic_viscosity = get_non_negative(ctx, *e);
-      if (auto e = m.get("C_RF")) f.repulsion = get_non_negative(ctx, *e);
-      if (auto e = m.get("density_reinit_every")) f.density_reinit_every = non_negative_long(ctx, *e);
-      if (auto e = m.get("surface_density_floor")) f.surface_density_floor = get_bool(ctx, *e);
-      if (auto e = m.get("density_diffusion")) f.density_diffusion = get_non_negative(ctx, *e);
+      for (const char* key : {"C_l", "C_q", "C_RF", "density_reinit_every",
+                              "surface_density_floor", "density_diffusion"})
+        read_field(ctx, m, params, key, f, dimension);
       if (auto e = m.get("inflow")) {
         f.inflow = read_inflow(ctx, *e, regions, dimension);
         if (f.hold_pressure)
@@ -93,49 +81,34 @@ void read_fluids(const CaseContext& ctx, const MapView& root, RegionReader& regi
   }
   if (auto section = root.get("coupling")) {
     const MapView m(ctx, *section);
-    if (auto e = m.get("wall_model"))
-      spec.coupling.wall_model = get_choice(ctx, *e, {"adami", "paper"}, "wall model") == 0
-                                     ? CouplingSpec::WallModel::adami
-                                     : CouplingSpec::WallModel::paper;
-    if (auto e = m.get("slip"))
-      spec.coupling.free_slip = get_choice(ctx, *e, {"no_slip", "free_slip"}, "slip") == 1;
-    if (auto e = m.get("mirror_walls")) spec.coupling.mirror_walls = get_bool(ctx, *e);
+    for (const char* key : {"wall_model", "slip", "mirror_walls"})
+      read_field(ctx, m, coupling_params(), key, spec.coupling, dimension);
   }
 }
 
 std::string fluids_yaml(const CaseSpec& spec) {
   const int dim = spec.dimension;
-  const auto num = yaml_number;
+  const Section<FluidSpec>& params = fluid_params();
   std::string out;
   auto put = [&out](const std::string& line) { out += line + '\n'; };
   put(spec.fluids.empty() ? "fluids: []" : "fluids:");
   for (const FluidSpec& f : spec.fluids) {
     put(fmt::format("  - name: {}", yaml_string(f.name)));
     put(fmt::format("    region: {}", region_yaml(*f.region, dim)));
-    put(fmt::format("    rho0: {}", num(f.rho0)));
-    put(fmt::format("    sound_speed: {}", num(f.sound_speed)));
-    put(fmt::format("    tait_exponent: {}", num(f.tait_exponent)));
-    put(fmt::format("    background_pressure: {}", num(f.background_pressure)));
-    put(fmt::format("    viscosity: {}", num(f.viscosity)));
-    put(fmt::format("    hydrostatic_initial: {}", f.hydrostatic_initial));
-    if (f.hold_pressure) put(fmt::format("    hold_pressure: {}", num(*f.hold_pressure)));
+    for (const char* key : {"rho0", "sound_speed", "tait_exponent", "background_pressure",
+                            "viscosity", "hydrostatic_initial"})
+      put("    " + field_line(params, key, f, dim));
+    if (f.hold_pressure) put("    " + field_line(params, "hold_pressure", f, dim));
     if (f.inflow)
-      put(fmt::format("    inflow: {{region: {}, velocity: {}}}", region_yaml(*f.inflow->region, dim),
-                      yaml_vector(f.inflow->velocity, dim)));
-    put(fmt::format("    C_PST: {}", num(f.shifting)));
-    put(fmt::format("    v_max: {}", num(f.v_max)));
-    put(fmt::format("    C_l: {}", num(f.linear_viscosity)));
-    put(fmt::format("    C_q: {}", num(f.quadratic_viscosity)));
-    put(fmt::format("    C_RF: {}", num(f.repulsion)));
-    put(fmt::format("    density_reinit_every: {}", f.density_reinit_every));
-    put(fmt::format("    surface_density_floor: {}", f.surface_density_floor));
-    put(fmt::format("    density_diffusion: {}", num(f.density_diffusion)));
+      put(fmt::format("    inflow: {{region: {}, {}}}", region_yaml(*f.inflow->region, dim),
+                      field_line(inflow_params(), "velocity", *f.inflow, dim)));
+    for (const char* key : {"C_PST", "v_max", "C_l", "C_q", "C_RF", "density_reinit_every",
+                            "surface_density_floor", "density_diffusion"})
+      put("    " + field_line(params, key, f, dim));
   }
   put("coupling:");
-  put(fmt::format("  wall_model: {}",
-                  spec.coupling.wall_model == CouplingSpec::WallModel::adami ? "adami" : "paper"));
-  put(fmt::format("  slip: {}", spec.coupling.free_slip ? "free_slip" : "no_slip"));
-  put(fmt::format("  mirror_walls: {}", spec.coupling.mirror_walls));
+  for (const char* key : {"wall_model", "slip", "mirror_walls"})
+    put("  " + field_line(coupling_params(), key, spec.coupling, dim));
   return out;
 }
 

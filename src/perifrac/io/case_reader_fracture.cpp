@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "perifrac/io/parameter_fields.hpp"
 #include "perifrac/solid/toughness_calibration.hpp"
 
 namespace perifrac::case_detail {
@@ -16,10 +17,7 @@ void read_fracture_calibration(const CaseContext& ctx, const MapView& m,
       ctx.fail(given->key, given->path,
                "fracture_calibration applies only with fracture_energy or fracture_toughness "
                "(a given critical_stretch is used as it is)");
-    mat.fracture.calibration =
-        get_choice(ctx, *given, {"lattice", "none"}, "fracture calibration") == 0
-            ? FractureSpec::Calibration::lattice
-            : FractureSpec::Calibration::none;
+    set_field(ctx, *given, material_params().field("fracture_calibration"), mat, spec.dimension);
   }
   if (!from_energy || mat.fracture.calibration != FractureSpec::Calibration::lattice) return;
   const ToughnessRatio beta = lattice_toughness_ratio(

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <map>
 
+#include "perifrac/io/parameter_fields.hpp"
+
 namespace perifrac::case_detail {
 
 namespace {
@@ -44,10 +46,8 @@ void only_2d(const CaseContext& ctx, const Entry& e, int dimension, const char* 
 }  // namespace
 
 bool read_solver(const CaseContext& ctx, const MapView& time, TimeSpec& spec) {
-  if (auto e = time.get("solver"))
-    spec.solver = get_choice(ctx, *e, {"dynamic", "static"}, "solver") == 0
-                      ? SolverKind::dynamic
-                      : SolverKind::static_relaxation;
+  const Section<TimeSpec>& params = time_params();
+  read_field(ctx, time, params, "solver", spec);
   const bool is_static = spec.solver == SolverKind::static_relaxation;
   const std::vector<std::string> wrong =
       is_static ? std::vector<std::string>{"steps", "end_time", "dt"}
@@ -60,17 +60,8 @@ bool read_solver(const CaseContext& ctx, const MapView& time, TimeSpec& spec) {
                                        key)
                          : fmt::format("'{}' applies only to solver: static", key));
   if (!is_static) return false;
-  if (auto e = time.get("tolerance")) {
-    spec.tolerance = get_positive(ctx, *e);
-    if (!(spec.tolerance < 1))
-      ctx.fail(e->value, e->path, fmt::format("tolerance must be in (0, 1), got {}", spec.tolerance));
-  }
-  if (auto e = time.get("max_iterations")) {
-    spec.max_iterations = get_integer(ctx, *e);
-    if (spec.max_iterations < 1)
-      ctx.fail(e->value, e->path,
-               fmt::format("max_iterations must be >= 1, got {}", spec.max_iterations));
-  }
+  read_field(ctx, time, params, "tolerance", spec);
+  read_field(ctx, time, params, "max_iterations", spec);
   return true;
 }
 
@@ -115,12 +106,8 @@ void read_apertures(const CaseContext& ctx, const MapView& root, int dimension, 
                              ap.name));
     get_segment(ctx, m.require("face"), ap.a, ap.b);
     ap.normal = get_normal(ctx, m.require("normal"), ap.a, ap.b);
-    if (auto e = m.get("symmetric")) ap.symmetric = get_bool(ctx, *e);
-    if (auto e = m.get("samples")) {
-      ap.samples = get_integer(ctx, *e);
-      if (ap.samples < 1)
-        ctx.fail(e->value, e->path, fmt::format("samples must be >= 1, got {}", ap.samples));
-    }
+    read_field(ctx, m, aperture_params(), "symmetric", ap, dimension);
+    read_field(ctx, m, aperture_params(), "samples", ap, dimension);
     ap.source = ctx.ref(items[i].key, items[i].path);
     spec.apertures.push_back(std::move(ap));
   }
@@ -163,8 +150,8 @@ std::string apertures_yaml(const CaseSpec& spec) {
     out += fmt::format("  - name: {}\n", yaml_string(ap.name));
     out += fmt::format("    face: [{}, {}]\n", vec(ap.a), vec(ap.b));
     out += fmt::format("    normal: {}\n", vec(ap.normal));
-    out += fmt::format("    symmetric: {}\n", ap.symmetric);
-    out += fmt::format("    samples: {}\n", ap.samples);
+    for (const char* key : {"symmetric", "samples"})
+      out += "    " + field_line(aperture_params(), key, ap, 2) + "\n";
   }
   return out;
 }

@@ -12,6 +12,7 @@
 #include "perifrac/io/case_reader_static.hpp"
 #include "perifrac/io/case_regions.hpp"
 #include "perifrac/io/case_yaml_util.hpp"
+#include "perifrac/io/parameter_fields.hpp"
 #include "perifrac/solid/material_law.hpp"
 
 namespace perifrac {
@@ -49,6 +50,10 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
   std::string out;
   const auto num = yaml_number;
   const auto vec = [dim](const Vec3& v) { return yaml_vector(v, dim); };
+  // "key: value" of a parameter-table key (parameter_table.hpp).
+  const auto line = [dim](const auto& section, std::string_view key, const auto& obj) {
+    return field_line(section, key, obj, dim);
+  };
 
   put(out, "# Resolved case: every value explicit, defaults included.");
   // The path may hold any character; only a comment, so keep it on one line.
@@ -57,34 +62,32 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
     if (c == '\n' || c == '\r') c = ' ';
   put(out, "# Source: {}", source);
   put(out, "dimension: {}", dim);
-  if (dim == 2) put(out, "thickness: {}", num(spec.thickness));
+  if (dim == 2) put(out, "{}", line(top_params(), "thickness", spec));
   put(out, "discretization:");
-  put(out, "  spacing: {}", num(spec.spacing));
-  put(out, "  horizon: {}", num(spec.horizon_factor));
-  if (dim == 2) put(out, "  lattice_angle: {}", num(spec.lattice_angle_deg));
-  put(out, "  lattice_origin: {}", vec(spec.lattice_origin));
-  put(out, "  partial_volumes: {}", spec.partial_volumes);
+  const Section<CaseSpec>& discretization = discretization_params();
+  for (const Field<CaseSpec>& field : discretization.fields)
+    if (dim == 2 || field.key != "lattice_angle")
+      put(out, "  {}", line(discretization, field.key, spec));
 
   put(out, "materials:");
   for (const auto& [name, m] : spec.materials) {
     put(out, "  {}:", yaml_string(name));
-    put(out, "    model: {}", model_name(m.model));
-    put(out, "    density: {}", num(m.density));
+    const Section<MaterialSpec>& params = material_params();
+    put(out, "    {}", line(params, "model", m));
+    put(out, "    {}", line(params, "density", m));
     // E and nu are the canonical pair: the reader derives K and G from them.
     put(out, "    youngs_modulus: {}", num(m.youngs_modulus));
     put(out, "    poisson_ratio: {}", num(m.poisson_ratio));
     put(out, "    # derived: bulk_modulus {}, shear_modulus {}", num(m.bulk_modulus),
          num(m.shear_modulus));
-    put(out, "    influence: {}", influence_name(m.influence.kind));
+    put(out, "    {}", line(params, "influence", m));
     if (m.influence.kind == InfluenceKind::gaussian)
-      put(out, "    influence_alpha: {}", num(m.influence.alpha));
-    if (m.model == SolidModel::correspondence)
-      put(out, "    stabilization: {}", num(m.stabilization));
+      put(out, "    {}", line(params, "influence_alpha", m));
+    if (m.model == SolidModel::correspondence) put(out, "    {}", line(params, "stabilization", m));
     if (const char* key = fracture_key(m.fracture.kind)) {
       put(out, "    {}: {}", key, num(m.fracture.value));
       if (m.fracture.derived_from_energy()) {
-        put(out, "    fracture_calibration: {}",
-            m.fracture.calibration == FractureSpec::Calibration::lattice ? "lattice" : "none");
+        put(out, "    {}", line(params, "fracture_calibration", m));
         // What the criterion comes to (reported, not read back).
         const MaterialLaw law = make_material_law(m, dim, spec.horizon(), spec.thickness,
                                                   spec.horizon_factor, spec.lattice_angle_deg);
@@ -101,14 +104,14 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
     put(out, "  - name: {}", yaml_string(b.name));
     put(out, "    material: {}", yaml_string(b.material));
     put(out, "    region: {}", region_text(b.region, dim, "body " + b.name));
-    put(out, "    rigid: {}", b.rigid);
-    put(out, "    initial_velocity: {}", vec(b.initial_velocity));
+    put(out, "    {}", line(body_params(), "rigid", b));
+    put(out, "    {}", line(body_params(), "initial_velocity", b));
     if (b.initial_displacement_gradient) {
       std::vector<std::string> rows;
       for (int r = 0; r < dim; ++r)
         rows.push_back(yaml_vector(b.initial_displacement_gradient->row(r).transpose(), dim));
       put(out, "    initial_displacement_gradient: [{}]", join(rows, ", "));
-      put(out, "    initial_displacement_origin: {}", vec(b.initial_displacement_origin));
+      put(out, "    {}", line(body_params(), "initial_displacement_origin", b));
     } else {
       put(out, "    # initial_displacement_gradient: (not set: no pre-strain)");
     }
@@ -131,7 +134,7 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
     if (bc.pressure) {  // a face pressure selects its own points and takes no other load
       out += face_pressure_yaml(bc, dim);
       if (!bc.body.empty()) put(out, "    body: {}", yaml_string(bc.body));
-      put(out, "    ramp_steps: {}", bc.ramp_steps);
+      put(out, "    {}", line(boundary_params(), "ramp_steps", bc));
       continue;
     }
     put(out, "    region: {}", region_text(bc.region, dim, "boundary condition " + bc.name));
@@ -147,20 +150,19 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
     }
     put(out, "    fixed: [{}]", join(fixed, ", "));
     put(out, "    velocity: {{{}}}", join(velocity, ", "));
-    put(out, "    body_force: {}", vec(bc.body_force));
-    put(out, "    ramp_steps: {}", bc.ramp_steps);
-    put(out, "    no_fail: {}", bc.no_fail);
+    for (const char* key : {"body_force", "ramp_steps", "no_fail"})
+      put(out, "    {}", line(boundary_params(), key, bc));
   }
 
   put(out, "{}", spec.symmetry_planes.empty() ? "symmetry_planes: []" : "symmetry_planes:");
   for (const SymmetryPlaneSpec& plane : spec.symmetry_planes) {
     put(out, "  - axis: {}", std::string(1, "xyz"[plane.axis]));
-    put(out, "    position: {}", num(plane.position));
+    put(out, "    {}", line(symmetry_params(), "position", plane));
     if (plane.region) put(out, "    region: {}", region_text(plane.region, dim, "symmetry plane"));
   }
 
-  put(out, "gravity: {}", vec(spec.gravity));
-  put(out, "damping: {}", num(spec.damping));
+  for (const Field<CaseSpec>& field : load_params().fields)
+    put(out, "{}", line(load_params(), field.key, spec));
 
   put(out, "{}", spec.probes.empty() ? "probes: []" : "probes:");
   for (const ProbeSpec& p : spec.probes) {
@@ -168,13 +170,13 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
     put(out, "    field: {}", yaml_string(p.field));
     if (p.field == "fluid_front") {
       put(out, "    axis: {}{}", p.reversed ? "-" : "", "xyz"[p.axis]);
-      put(out, "    min_neighbours: {}", p.min_neighbours);
+      put(out, "    {}", line(probe_params(), "min_neighbours", p));
     } else {
       put(out, "    point: {}", vec(p.point));
     }
     if (p.field == "damage_front") {
       put(out, "    direction: {}", vec(p.direction));
-      put(out, "    threshold: {}", num(p.threshold));
+      put(out, "    {}", line(probe_params(), "threshold", p));
     }
   }
 
@@ -182,25 +184,24 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
   out += fluids_yaml(spec);
   out += contact_yaml(spec);
 
+  const Section<TimeSpec>& time = time_params();
   put(out, "time:");
+  put(out, "  {}", line(time, "solver", spec.time));
   if (spec.time.solver == SolverKind::static_relaxation) {
-    put(out, "  solver: static");
-    put(out, "  tolerance: {}", num(spec.time.tolerance));
-    put(out, "  max_iterations: {}", spec.time.max_iterations);
-  } else {
-    put(out, "  solver: dynamic");
+    put(out, "  {}", line(time, "tolerance", spec.time));
+    put(out, "  {}", line(time, "max_iterations", spec.time));
   }
   if (spec.time.steps) put(out, "  steps: {}", *spec.time.steps);
   if (spec.time.end_time) put(out, "  end_time: {}", num(*spec.time.end_time));
   if (spec.time.dt)
-    put(out, "  dt: {}", num(*spec.time.dt));
+    put(out, "  {}", line(time, "dt", spec.time));
   else if (spec.time.solver == SolverKind::dynamic)
     put(out, "  # dt: (not set: safety_factor x stable time step)");
-  put(out, "  safety_factor: {}", num(spec.time.safety_factor));
+  put(out, "  {}", line(time, "safety_factor", spec.time));
 
   put(out, "output:");
-  put(out, "  frame_every: {}", spec.output.frame_every);
-  put(out, "  series_every: {}", spec.output.series_every);
+  put(out, "  {}", line(output_params(), "frame_every", spec.output));
+  put(out, "  {}", line(output_params(), "series_every", spec.output));
   std::vector<std::string> fields;
   for (const std::string& f : spec.output.fields) fields.push_back(yaml_string(f));
   put(out, "  fields: [{}]", join(fields, ", "));

@@ -88,6 +88,10 @@ struct Section {
   }
 };
 
+// A contact distance below this many spacings is almost surely a length in metres
+// written where a multiple of the spacing is expected (the reader's check, the table's text).
+inline constexpr double kMinContactDistance = 0.1;
+
 // The sections (parameter_table_*.cpp), in the schema's order.
 const Section<CaseSpec>& top_params();             // dimension, thickness
 const Section<CaseSpec>& discretization_params();

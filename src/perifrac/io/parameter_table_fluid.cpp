@@ -150,7 +150,7 @@ const Section<ContactSpec>& contact_params() {
       "contact", "contact",
       {
           {.key = "distance", .type = T::number, .access = &C::distance_factor,
-           .bounds = {B::positive, "", "in [0.1, horizon]"},
+           .bounds = {B::positive, "", fmt::format("in [{}, horizon]", kMinContactDistance)},
            .doc = "contact distance d as a multiple of spacing", .default_text = "{} × spacing"},
           {.key = "stiffness", .type = T::number, .access = &C::stiffness,
            .bounds = {B::positive}, .doc = "k as a multiple of the material's micromodulus"},
