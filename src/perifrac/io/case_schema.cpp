@@ -3,132 +3,105 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <deque>
 #include <map>
 
 #include "perifrac/core/error.hpp"
+#include "perifrac/io/parameter_table.hpp"
 
 namespace perifrac::case_detail {
 
 namespace {
 
-using Keys = std::vector<std::pair<std::string, const SchemaNode*>>;
-
-SchemaNode map_of(Keys keys) {
-  SchemaNode node;
-  node.kind = SchemaNode::Kind::map;
-  node.keys = std::move(keys);
-  return node;
-}
-
-SchemaNode collection(SchemaNode::Kind kind, const SchemaNode* element, std::string expected) {
-  SchemaNode node;
-  node.kind = kind;
-  node.element = element;
-  node.expected = std::move(expected);
-  return node;
-}
-
-// Every schema node lives here, at a fixed address, so they can point at each
-// other (a region contains regions).
-struct SchemaStore {
-  SchemaNode leaf;
-  SchemaNode box, cylinder, annulus, tube, region_list, difference, region;
-  SchemaNode material, materials, regions;
-  SchemaNode discretization;
-  SchemaNode body, bodies;
-  SchemaNode rectangle, disk, precrack, precracks;
-  SchemaNode components, face_pressure, boundary, boundaries;
-  SchemaNode aperture, apertures;
-  SchemaNode probe, probes;
-  SchemaNode symmetry_plane, symmetry_planes;
-  SchemaNode time, output;
-  SchemaNode inflow, fluid, fluids, coupling;
-  SchemaNode contact;
-  SchemaNode root;
-
+// Every schema node lives here, at a fixed address, so they can point at each other (a
+// region contains regions). The tree is the parameter table's paths (parameter_table.hpp):
+// a key is allowed exactly where the table declares one, so the keys the reader accepts,
+// the keys it writes and the keys `perifrac keys` lists cannot drift apart. What is said
+// about a node when the file is wrong (its noun and expected shape) is declared here.
+class SchemaStore {
+ public:
   SchemaStore() {
-    const SchemaNode* v = &leaf;
-    box = map_of({{"min", v}, {"max", v}});
-    cylinder = map_of({{"center", v}, {"radius", v}, {"axis", v}, {"length_min", v},
-                       {"length_max", v}});
-    annulus = map_of({{"center", v}, {"inner_radius", v}, {"outer_radius", v}});
-    tube = map_of({{"center", v}, {"inner_radius", v}, {"outer_radius", v}, {"axis", v},
-                   {"length_min", v}, {"length_max", v}});
-    region_list = collection(SchemaNode::Kind::list, &region, "a list of regions");
-    difference = map_of({{"base", &region}, {"minus", &region_list}});
-    region = map_of({{"box", &box}, {"cylinder", &cylinder}, {"annulus", &annulus},
-                     {"tube", &tube}, {"polygon", v}, {"union", &region_list},
-                     {"difference", &difference}, {"everywhere", v}});
-    region.noun = "region type";
-    region.expected = "a region (a map such as {box: {...}}, or the name of an entry of regions)";
-    region.allow_scalar = true;
-
-    material = map_of({{"model", v}, {"density", v}, {"youngs_modulus", v}, {"poisson_ratio", v},
-                       {"bulk_modulus", v}, {"shear_modulus", v}, {"influence", v},
-                       {"influence_alpha", v}, {"fracture_energy", v},
-                       {"fracture_toughness", v}, {"critical_stretch", v},
-                       {"fracture_calibration", v}, {"stabilization", v}});
-    materials = collection(SchemaNode::Kind::dict, &material, "a map of material name to material");
-    regions = collection(SchemaNode::Kind::dict, &region, "a map of region name to region");
-    discretization = map_of({{"spacing", v}, {"horizon", v}, {"lattice_angle", v},
-                             {"lattice_origin", v}, {"partial_volumes", v}});
-
-    body = map_of({{"name", v}, {"material", v}, {"region", &region}, {"rigid", v},
-                   {"initial_velocity", v}, {"initial_displacement_gradient", v},
-                   {"initial_displacement_origin", v}});
-    bodies = collection(SchemaNode::Kind::list, &body, "a list of bodies");
-
-    rectangle = map_of({{"corner", v}, {"edge1", v}, {"edge2", v}});
-    disk = map_of({{"center", v}, {"normal", v}, {"radius", v}});
-    precrack = map_of({{"segment", v}, {"rectangle", &rectangle}, {"disk", &disk}});
-    precrack.noun = "precrack type";
-    precracks = collection(SchemaNode::Kind::list, &precrack, "a list of precracks");
-
-    components = map_of({{"x", v}, {"y", v}, {"z", v}});
-    components.noun = "component";
-    components.expected = "a map of component to value, such as {y: 0.01}";
-    face_pressure = map_of({{"value", v}, {"face", v}, {"normal", v}});
-    boundary = map_of({{"name", v}, {"region", &region}, {"body", v}, {"fixed", v},
-                       {"velocity", &components}, {"body_force", v}, {"pressure", &face_pressure},
-                       {"ramp_steps", v}, {"no_fail", v}});
-    boundaries = collection(SchemaNode::Kind::list, &boundary, "a list of boundary conditions");
-
-    symmetry_plane = map_of({{"axis", v}, {"position", v}, {"region", &region}});
-    symmetry_planes = collection(SchemaNode::Kind::list, &symmetry_plane, "a list of symmetry planes");
-
-    probe = map_of({{"name", v}, {"point", v}, {"field", v}, {"axis", v}, {"min_neighbours", v},
-                    {"direction", v}, {"threshold", v}});
-    probes = collection(SchemaNode::Kind::list, &probe, "a list of probes");
-    aperture = map_of({{"name", v}, {"face", v}, {"normal", v}, {"symmetric", v}, {"samples", v}});
-    apertures = collection(SchemaNode::Kind::list, &aperture, "a list of aperture outputs");
-
-    inflow = map_of({{"region", &region}, {"velocity", v}});
-    fluid = map_of({{"name", v}, {"region", &region}, {"rho0", v}, {"sound_speed", v},
-                    {"tait_exponent", v}, {"background_pressure", v}, {"viscosity", v},
-                    {"hydrostatic_initial", v}, {"C_PST", v}, {"v_max", v}, {"C_l", v},
-                    {"C_q", v}, {"C_RF", v}, {"density_reinit_every", v},
-                    {"surface_density_floor", v}, {"density_diffusion", v},
-                    {"hold_pressure", v}, {"inflow", &inflow}});
-    fluids = collection(SchemaNode::Kind::list, &fluid, "a list of fluids");
-    coupling = map_of({{"wall_model", v}, {"slip", v}, {"mirror_walls", v}});
-    contact = map_of({{"distance", v}, {"stiffness", v}, {"self_contact", v}, {"skin", v}});
-
-    time = map_of({{"solver", v}, {"steps", v}, {"end_time", v}, {"dt", v}, {"safety_factor", v},
-                   {"tolerance", v}, {"max_iterations", v}});
-    output = map_of({{"frame_every", v}, {"series_every", v}, {"fields", v}});
-
-    root = map_of({{"dimension", v}, {"thickness", v}, {"discretization", &discretization},
-                   {"materials", &materials}, {"regions", &regions}, {"bodies", &bodies},
-                   {"precracks", &precracks}, {"boundary_conditions", &boundaries},
-                   {"symmetry_planes", &symmetry_planes},
-                   {"gravity", v}, {"damping", v}, {"probes", &probes}, {"apertures", &apertures},
-                   {"fluids", &fluids},
-                   {"coupling", &coupling}, {"contact", &contact}, {"time", &time},
-                   {"output", &output}});
-    root.expected = "a map of top-level keys (dimension, discretization, materials, ...)";
+    region_.kind = SchemaNode::Kind::map;
+    region_list_.kind = SchemaNode::Kind::list;
+    region_list_.element = &region_;
+    region_list_.expected = "a list of regions";
+    root_.kind = SchemaNode::Kind::map;
+    at_[""] = &root_;
+    at_["REGION"] = &region_;
+    for (const ParamInfo& p : parameter_list()) add(p);
+    decorate("", "key", "a map of top-level keys (dimension, discretization, materials, ...)");
+    decorate("materials", "key", "a map of material name to material");
+    decorate("regions", "key", "a map of region name to region");
+    decorate("bodies", "key", "a list of bodies");
+    decorate("precracks", "key", "a list of precracks");
+    decorate("precracks.N", "precrack type", "a map");
+    decorate("boundary_conditions", "key", "a list of boundary conditions");
+    decorate("boundary_conditions.N.velocity", "component",
+             "a map of component to value, such as {y: 0.01}");
+    decorate("symmetry_planes", "key", "a list of symmetry planes");
+    decorate("probes", "key", "a list of probes");
+    decorate("apertures", "key", "a list of aperture outputs");
+    decorate("fluids", "key", "a list of fluids");
+    decorate("REGION", "region type",
+             "a region (a map such as {box: {...}}, or the name of an entry of regions)");
+    region_.allow_scalar = true;
   }
   SchemaStore(const SchemaStore&) = delete;
   SchemaStore& operator=(const SchemaStore&) = delete;
+
+  const SchemaNode& root() const { return root_; }
+
+ private:
+  // Walks the path, creating maps, lists (an N below) and dicts (a NAME below) on the way.
+  void add(const ParamInfo& p) {
+    std::vector<std::string> parts;
+    for (std::size_t start = 0;;) {
+      const std::size_t dot = p.path.find('.', start);
+      parts.push_back(p.path.substr(start, dot - start));
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+    std::size_t first = parts[0] == "REGION" ? 1 : 0;
+    std::string prefix = first ? "REGION" : "";
+    for (std::size_t i = first; i < parts.size(); ++i) {
+      SchemaNode& parent = *at_.at(prefix);
+      const std::string& part = parts[i];
+      const SchemaNode** slot = nullptr;
+      if (part == "N" || part == "NAME") {
+        slot = &parent.element;
+      } else {
+        if (!parent.child(part)) parent.keys.emplace_back(part, nullptr);
+        for (auto& entry : parent.keys)
+          if (entry.first == part) slot = &entry.second;
+      }
+      prefix = prefix.empty() ? part : prefix + "." + part;
+      if (i + 1 == parts.size()) {
+        *slot = p.type == ParamType::region        ? &region_
+                : p.type == ParamType::region_list ? &region_list_
+                                                   : &leaf_;
+        break;
+      }
+      if (!*slot) {
+        const std::string& next = parts[i + 1];
+        nodes_.emplace_back();
+        nodes_.back().kind = next == "N"      ? SchemaNode::Kind::list
+                             : next == "NAME" ? SchemaNode::Kind::dict
+                                              : SchemaNode::Kind::map;
+        *slot = &nodes_.back();
+        at_[prefix] = &nodes_.back();
+      }
+    }
+  }
+
+  void decorate(const std::string& path, std::string noun, std::string expected) {
+    SchemaNode& node = *at_.at(path);
+    node.noun = std::move(noun);
+    node.expected = std::move(expected);
+  }
+
+  SchemaNode leaf_, region_, region_list_, root_;
+  std::deque<SchemaNode> nodes_;  // the table's maps and lists; a deque keeps addresses
+  std::map<std::string, SchemaNode*> at_;  // node of each path prefix
 };
 
 std::string child_path(const std::string& parent, std::string_view key) {
@@ -201,7 +174,7 @@ std::vector<std::string> SchemaNode::key_names() const {
 
 const SchemaNode& case_schema() {
   static const SchemaStore store;
-  return store.root;
+  return store.root();
 }
 
 void check_tree(const CaseContext& ctx, const Entry& root) { check_node(ctx, root, case_schema()); }
