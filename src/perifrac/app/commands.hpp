@@ -18,4 +18,8 @@ struct RunOptions {
 int run_command(const RunOptions& options);
 int check_command(const RunOptions& options);
 
+// `perifrac keys`: every key the case file accepts (path, type, default, bounds, doc).
+enum class KeysFormat { text, json, markdown };
+int keys_command(KeysFormat format);
+
 }  // namespace perifrac

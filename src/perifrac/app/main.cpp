@@ -1,4 +1,4 @@
-// The `perifrac` command: `run` and `check` a case file.
+// The `perifrac` command: `run` and `check` a case file; `keys` lists what it may hold.
 #include <CLI/CLI.hpp>
 
 #include "perifrac/app/commands.hpp"
@@ -27,6 +27,12 @@ int main(int argc, char** argv) {
                   "output folder (default: beside the case, named after it)");
   CLI::App* check = app.add_subcommand("check", "validate a case and print its size, without running");
   add_common(check);
+  CLI::App* keys = app.add_subcommand(
+      "keys", "list every key of the case file: path, type, default, bounds and doc");
+  bool json = false, markdown = false;
+  CLI::Option* json_flag = keys->add_flag("--json", json, "as a JSON array");
+  keys->add_flag("--markdown", markdown, "as the key tables of docs/case-file.md")
+      ->excludes(json_flag);
 
   try {
     app.parse(argc, argv);
@@ -35,5 +41,9 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   if (run->parsed()) return perifrac::run_command(options);
+  if (keys->parsed())
+    return perifrac::keys_command(json       ? perifrac::KeysFormat::json
+                                  : markdown ? perifrac::KeysFormat::markdown
+                                             : perifrac::KeysFormat::text);
   return perifrac::check_command(options);
 }
