@@ -400,6 +400,8 @@ void expect_same_spec(const CaseSpec& a, const CaseSpec& b) {
             std::tuple(b.output.frame_every, b.output.series_every, b.output.fields));
 }
 
+// The round trip of every section, value for value through the parameter table, is
+// test_case_reader_roundtrip.cpp; this one keeps the older cases' regions and fields.
 TEST(CaseReader, ResolvedCaseRoundTrips) {
   for (const char* text : {kCase2D, kCase3D, kMinimal}) {
     const CaseSpec first = read(text);
