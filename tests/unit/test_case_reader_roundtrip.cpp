@@ -241,5 +241,69 @@ TEST(RoundTrip, CasesCoverEverySection) {
   EXPECT_TRUE(s.boundaries[1].pressure.has_value());
 }
 
+// Every key the table binds is given a value other than its default in one of the cases,
+// so that the round trip above compares something for it, and a key the reader forgot to
+// read (it would keep its default) fails here. A new key needs a value in a case above.
+template <class S>
+void expect_set_somewhere(const Section<S>& section, const std::vector<const S*>& objects,
+                          int dim) {
+  for (const Field<S>& f : section.fields) {
+    if (std::holds_alternative<std::monostate>(f.access)) continue;
+    bool set = false;
+    for (const S* obj : objects)
+      set = set || field_value(f, *obj, dim) != field_value(f, default_of<S>(), dim);
+    EXPECT_TRUE(set) << section.entry << "." << f.key << " keeps its default in every case";
+  }
+}
+
+template <class S>
+std::vector<const S*> all_of(const std::vector<CaseSpec>& cases,
+                             const std::vector<S> CaseSpec::*list) {
+  std::vector<const S*> out;
+  for (const CaseSpec& c : cases)
+    for (const S& s : c.*list) out.push_back(&s);
+  return out;
+}
+
+TEST(RoundTrip, EveryBoundKeyIsSetInSomeCase) {
+  const std::vector<CaseSpec> cases = {read_case_text(kEverything2D, "a.yaml"),
+                                       read_case_text(kEverything3D, "b.yaml"),
+                                       read_case_text(kStatic2D, "s.yaml")};
+  std::vector<const CaseSpec*> specs;
+  std::vector<const MaterialSpec*> materials;
+  std::vector<const InflowSpec*> inflows;
+  std::vector<const CouplingSpec*> couplings;
+  std::vector<const ContactSpec*> contacts;
+  std::vector<const TimeSpec*> times;
+  std::vector<const OutputSpec*> outputs;
+  for (const CaseSpec& c : cases) {
+    specs.push_back(&c);
+    for (const auto& entry : c.materials) materials.push_back(&entry.second);
+    for (const FluidSpec& f : c.fluids)
+      if (f.inflow) inflows.push_back(&*f.inflow);
+    couplings.push_back(&c.coupling);
+    contacts.push_back(&c.contact);
+    times.push_back(&c.time);
+    outputs.push_back(&c.output);
+  }
+  const int dim = 3;  // vectors in full: a 2D case's z is 0 either way
+  expect_set_somewhere(top_params(), specs, dim);
+  expect_set_somewhere(discretization_params(), specs, dim);
+  expect_set_somewhere(load_params(), specs, dim);
+  expect_set_somewhere(material_params(), materials, dim);
+  expect_set_somewhere(body_params(), all_of(cases, &CaseSpec::bodies), dim);
+  expect_set_somewhere(precrack_params(), all_of(cases, &CaseSpec::precracks), dim);
+  expect_set_somewhere(boundary_params(), all_of(cases, &CaseSpec::boundaries), dim);
+  expect_set_somewhere(symmetry_params(), all_of(cases, &CaseSpec::symmetry_planes), dim);
+  expect_set_somewhere(probe_params(), all_of(cases, &CaseSpec::probes), dim);
+  expect_set_somewhere(aperture_params(), all_of(cases, &CaseSpec::apertures), dim);
+  expect_set_somewhere(fluid_params(), all_of(cases, &CaseSpec::fluids), dim);
+  expect_set_somewhere(inflow_params(), inflows, dim);
+  expect_set_somewhere(coupling_params(), couplings, dim);
+  expect_set_somewhere(contact_params(), contacts, dim);
+  expect_set_somewhere(time_params(), times, dim);
+  expect_set_somewhere(output_params(), outputs, dim);
+}
+
 }  // namespace
 }  // namespace perifrac
