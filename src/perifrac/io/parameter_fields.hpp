@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -60,6 +61,9 @@ using FieldAccess =
     std::variant<std::monostate, double S::*, long S::*, bool S::*, Vec3 S::*,
                  std::optional<double> S::*, ChoiceAccess<S>, NumberAccess<S>>;
 
+// The rows are written with designated initialisers. GCC 12 fails with an internal error
+// on a std::vector member with a default initialiser here (and warns about omitted members
+// without one), hence `choices` as one string and the explicit `= std::string()`.
 template <class S>
 struct Field {
   std::string key;  // below the section's entry; dotted for a nested map (inflow.region)
@@ -113,9 +117,7 @@ const Section<OutputSpec>& output_params();
 // The words of a choice ("a|b" -> {a, b}).
 std::vector<std::string> choice_words(const char* choices);
 
-// Checks a converted number against its bounds (fails at the value).
-void check_bounds(const CaseContext& ctx, const Entry& e, const ParamBounds& bounds, double value);
-
+// A number or integer of the file, checked against `bounds` (fails at the value).
 double read_number(const CaseContext& ctx, const Entry& e, const ParamBounds& bounds);
 long read_integer(const CaseContext& ctx, const Entry& e, const ParamBounds& bounds);
 
@@ -226,8 +228,9 @@ std::vector<ParamInfo> section_info(const Section<S>& section, const std::string
       info.default_text = "required";
     else if (std::holds_alternative<std::monostate>(f.access))
       info.default_text = "not set";
-    else if (std::holds_alternative<Vec3 S::*>(f.access))
-      info.default_text = (defaults.*std::get<Vec3 S::*>(f.access)).isZero() ? "0" : "?";
+    else if (std::holds_alternative<Vec3 S::*>(f.access) &&
+             (defaults.*std::get<Vec3 S::*>(f.access)).isZero())
+      info.default_text = "0";  // in any dimension
     else {
       info.default_text = field_value(f, defaults, 3);
       if (info.default_text.empty()) info.default_text = "not set";
