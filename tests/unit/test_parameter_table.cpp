@@ -91,9 +91,11 @@ TEST(ParameterTable, EveryKeyIsDocumentedWithItsDefault) {
     const auto it = std::find_if(docs.begin(), docs.end(), [&](const DocRow& d) {
       return d.heading == p.section && d.key == p.key;
     });
-    ASSERT_NE(it, docs.end()) << "docs/case-file.md has no row for `" << p.key
-                              << "` in the key table of \"" << p.section
-                              << "\" (perifrac keys --markdown prints one)";
+    if (it == docs.end()) {  // report every missing key, not just the first
+      ADD_FAILURE() << "docs/case-file.md has no row for `" << p.key << "` in the key table of \""
+                    << p.section << "\" (perifrac keys --markdown prints one)";
+      continue;
+    }
     EXPECT_EQ(it->default_text, p.default_text)
         << "docs/case-file.md:" << it->line << ": the default of `" << p.key << "` differs";
   }
