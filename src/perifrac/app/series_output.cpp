@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <utility>
 
 #include "perifrac/app/front_probes.hpp"
@@ -67,130 +68,147 @@ double probe_front(const FluidPoints<D>& fp, int axis, long min_neighbours, doub
 
 template <int D>
 SeriesOutput<D>::SeriesOutput(const Simulation<D>& sim, const std::string& path) : sim_(sim) {
-  std::vector<std::string> names = columns();  // fills probes_
+  declare_columns();
+  std::vector<std::string> names;
+  for (const ColumnGroup& group : groups_) names.insert(names.end(), group.names.begin(), group.names.end());
   writer_ = std::make_unique<SeriesWriter>(path, std::move(names));
 }
 
 template <int D>
-std::vector<std::string> SeriesOutput<D>::columns() {
-  std::vector<std::string> columns = {"step",        "time",           "kinetic_energy",
-                                      "strain_energy", "external_work", "total_energy",
-                                      "max_damage",  "broken_bonds"};
-  for (const auto& bc : sim_.boundaries().boundaries())
-    if (bc.has_constraint())
-      for (int d = 0; d < D; ++d) columns.push_back(fmt::format("reaction_{}_{}", bc.name, kAxes[d]));
-  if (sim_.fluid()) {
-    for (const char* c : {"fluid_mass", "fluid_kinetic_energy", "fluid_potential_energy", "penetrations"})
-      columns.push_back(c);
-    for (const std::string& c : sim_.fluid()->inflow_columns()) columns.push_back(c);
+void SeriesOutput<D>::declare_columns() {
+  const Simulation<D>& sim = sim_;
+  // 2D quantities are per the case's thickness already (volumes carry it).
+  add_group({"step", "time", "kinetic_energy", "strain_energy", "external_work", "total_energy",
+             "max_damage", "broken_bonds"},
+            [&sim](const RowState& s, std::vector<double>& row) {
+              row.insert(row.end(), {static_cast<double>(sim.step_index()), sim.time(), s.energy.kinetic,
+                                     s.energy.strain, s.energy.external_work, s.energy.total(),
+                                     sim.max_damage(), static_cast<double>(sim.broken_bond_halves() / 2)});
+            });
+  for (const auto& bc : sim.boundaries().boundaries())
+    if (bc.has_constraint()) {
+      std::vector<std::string> names;
+      for (int d = 0; d < D; ++d) names.push_back(fmt::format("reaction_{}_{}", bc.name, kAxes[d]));
+      add_group(std::move(names), [&sim, &bc](const RowState&, std::vector<double>& row) {
+        const Vec<D> reaction = sim.boundaries().reaction(bc, sim.points());
+        for (int d = 0; d < D; ++d) row.push_back(reaction[d]);
+      });
+    }
+  if (const auto* fluid = sim.fluid()) {
+    add_group({"fluid_mass", "fluid_kinetic_energy", "fluid_potential_energy", "penetrations"},
+              [&sim](const RowState&, std::vector<double>& row) {
+                const FluidReport r = sim.fluid_report();
+                row.insert(row.end(), {r.mass, r.kinetic, r.potential, static_cast<double>(r.penetrations)});
+              });
+    add_group(fluid->inflow_columns(),
+              [fluid](const RowState&, std::vector<double>& row) { fluid->inflow_values(row); });
   }
-  if (sim_.contact()) {  // contact: its energy and list, and the momentum it must conserve
-    for (const char* c : {"contact_energy", "contact_pairs", "contact_min_distance", "contact_rebuilds"})
-      columns.push_back(c);
-    for (int d = 0; d < D; ++d) columns.push_back(fmt::format("momentum_{}", kAxes[d]));
-    for (const auto& body : sim_.body_summaries())
-      for (int d = 0; d < D; ++d) columns.push_back(fmt::format("{}_momentum_{}", body.name, kAxes[d]));
+  if (const auto* contact = sim.contact()) {  // contact: its energy and list, and the momentum it must conserve
+    add_group({"contact_energy", "contact_pairs", "contact_min_distance", "contact_rebuilds"},
+              [contact](const RowState& s, std::vector<double>& row) {
+                row.insert(row.end(), {s.energy.contact, static_cast<double>(contact->last().pairs),
+                                       contact->last().min_distance, static_cast<double>(contact->rebuilds())});
+              });
+    std::vector<std::string> names;
+    for (int d = 0; d < D; ++d) names.push_back(fmt::format("momentum_{}", kAxes[d]));
+    for (const auto& body : sim.body_summaries())
+      for (int d = 0; d < D; ++d) names.push_back(fmt::format("{}_momentum_{}", body.name, kAxes[d]));
+    add_group(std::move(names), [&sim](const RowState&, std::vector<double>& row) {
+      const auto& p = sim.points();
+      std::vector<Vec<D>> momentum(sim.body_summaries().size() + 1, Vec<D>::Zero());
+      for (std::size_t i = 0; i < sim.real_points(); ++i)  // real points; rigid ones stand still
+        momentum[1 + p.body[i]] += (p.density[i] * p.volume[i]) * p.velocity[i];
+      for (std::size_t b = 1; b < momentum.size(); ++b) momentum[0] += momentum[b];
+      for (const auto& m : momentum)
+        for (int d = 0; d < D; ++d) row.push_back(m[d]);
+    });
   }
-  const auto& points = sim_.points();
-  for (const ProbeSpec& probe : sim_.spec().probes) {
-    ProbeColumns columns_of_probe;
-    columns_of_probe.field = probe.field;
-    if (probe.field == "pressure" || probe.field == "fluid_front") {
-      for (int d = 0; d < D; ++d) columns_of_probe.at[d] = probe.point[d];
-      columns_of_probe.axis = probe.axis;
-      columns_of_probe.min_neighbours = probe.min_neighbours;
-      columns_of_probe.reversed = probe.reversed;
-      if (probe.field == "pressure") {
-        columns.push_back(probe.name + "_pressure");
-        columns.push_back(probe.name + "_support");
-      } else {
-        columns.push_back(fmt::format("{}_front_{}", probe.name, kAxes[probe.axis]));
-      }
-      probes_.push_back(columns_of_probe);
-      continue;
-    }
-    if (probe.field == "damage_front") {
-      for (int d = 0; d < D; ++d) columns_of_probe.at[d] = probe.point[d];
-      for (int d = 0; d < D; ++d) columns_of_probe.direction[d] = probe.direction[d];
-      columns_of_probe.threshold = probe.threshold;
-      columns.push_back(probe.name + "_length");
-      probes_.push_back(columns_of_probe);
-      continue;
-    }
-    double best = 1e300;
-    for (std::size_t i = 0; i < sim_.real_points(); ++i) {
-      double dist = 0;
-      for (int d = 0; d < D; ++d) dist += std::pow(points.reference[i][d] - probe.point[d], 2);
-      if (dist < best) {
-        best = dist;
-        columns_of_probe.point = static_cast<Index>(i);
-      }
-    }
-    if (probe.field == "damage") {
-      columns.push_back(probe.name + "_damage");
-    } else {
-      const char prefix = probe.field == "velocity" ? 'v' : 'u';
-      for (int d = 0; d < D; ++d) columns.push_back(fmt::format("{}_{}{}", probe.name, prefix, kAxes[d]));
-    }
-    probes_.push_back(columns_of_probe);
+  for (const ProbeSpec& probe : sim.spec().probes) declare_probe(probe);
+  if (sim.is_static())
+    add_group({"residual", "relaxation_damping"}, [&sim](const RowState& s, std::vector<double>& row) {
+      row.insert(row.end(), {s.residual, sim.relaxation_damping()});
+    });
+}
+
+template <int D>
+void SeriesOutput<D>::declare_probe(const ProbeSpec& spec) {
+  const Simulation<D>& sim = sim_;
+  const double delta = sim.spec().horizon();
+  ProbeColumns probe;
+  probe.field = spec.field;
+  if (spec.field == "pressure" || spec.field == "fluid_front") {
+    for (int d = 0; d < D; ++d) probe.at[d] = spec.point[d];
+    probe.axis = spec.axis;
+    probe.min_neighbours = spec.min_neighbours;
+    probe.reversed = spec.reversed;
+    if (spec.field == "pressure")
+      add_group({spec.name + "_pressure", spec.name + "_support"},
+                [&sim, probe, delta](const RowState&, std::vector<double>& row) {
+                  const auto [p, support] =
+                      probe_pressure(*sim.fluid(), probe.at, delta, sim.fluid()->full_support());
+                  row.push_back(p);
+                  row.push_back(support);
+                });
+    else
+      add_group({fmt::format("{}_front_{}", spec.name, kAxes[spec.axis])},
+                [&sim, probe, delta](const RowState&, std::vector<double>& row) {
+                  row.push_back(probe_front(sim.fluid()->points(), probe.axis, probe.min_neighbours,
+                                            delta, probe.reversed));
+                });
+    return;
   }
-  if (sim_.is_static())
-    for (const char* c : {"residual", "relaxation_damping"}) columns.push_back(c);
-  return columns;
+  if (spec.field == "damage_front") {
+    for (int d = 0; d < D; ++d) probe.at[d] = spec.point[d];
+    for (int d = 0; d < D; ++d) probe.direction[d] = spec.direction[d];
+    probe.threshold = spec.threshold;
+    add_group({spec.name + "_length"}, [&sim, probe](const RowState&, std::vector<double>& row) {
+      row.push_back(probe_damage_front(sim.points(), sim.real_points(), probe.at, probe.direction,
+                                       probe.threshold));
+    });
+    return;
+  }
+  // A point probe: the real point nearest to the probe's point in the reference configuration.
+  const auto& points = sim.points();
+  double best = 1e300;
+  for (std::size_t i = 0; i < sim.real_points(); ++i) {
+    double dist = 0;
+    for (int d = 0; d < D; ++d) dist += std::pow(points.reference[i][d] - spec.point[d], 2);
+    if (dist < best) {
+      best = dist;
+      probe.point = static_cast<Index>(i);
+    }
+  }
+  if (spec.field == "damage") {
+    add_group({spec.name + "_damage"}, [&sim, probe](const RowState&, std::vector<double>& row) {
+      row.push_back(sim.points().damage[probe.point]);
+    });
+    return;
+  }
+  const bool velocity = spec.field == "velocity";
+  std::vector<std::string> names;
+  for (int d = 0; d < D; ++d) names.push_back(fmt::format("{}_{}{}", spec.name, velocity ? 'v' : 'u', kAxes[d]));
+  add_group(std::move(names), [&sim, probe, velocity](const RowState&, std::vector<double>& row) {
+    const auto& p = sim.points();
+    for (int d = 0; d < D; ++d)
+      row.push_back(velocity ? p.velocity[probe.point][d]
+                             : p.position[probe.point][d] - p.reference[probe.point][d]);
+  });
 }
 
 template <int D>
 void SeriesOutput<D>::add_row(double residual) {
-  const EnergyReport energy = sim_.energies();
-  // 2D quantities are per the case's thickness already (volumes carry it).
-  std::vector<double> row = {static_cast<double>(sim_.step_index()), sim_.time(), energy.kinetic,
-                             energy.strain, energy.external_work, energy.total(), sim_.max_damage(),
-                             static_cast<double>(sim_.broken_bond_halves() / 2)};
-  for (const auto& bc : sim_.boundaries().boundaries())
-    if (bc.has_constraint()) {
-      const Vec<D> reaction = sim_.boundaries().reaction(bc, sim_.points());
-      for (int d = 0; d < D; ++d) row.push_back(reaction[d]);
-    }
-  if (const auto* fluid = sim_.fluid()) {
-    const FluidReport r = sim_.fluid_report();
-    row.insert(row.end(), {r.mass, r.kinetic, r.potential, static_cast<double>(r.penetrations)});
-    fluid->inflow_values(row);
+  RowState state;
+  state.energy = sim_.energies();
+  state.residual = residual;
+  std::vector<double> row;
+  for (const ColumnGroup& group : groups_) {
+    const std::size_t before = row.size();
+    group.append(state, row);
+    if (row.size() - before != group.names.size())
+      throw std::logic_error(fmt::format("series column group '{}' wrote {} values for {} columns",
+                                         group.names.empty() ? "" : group.names.front(),
+                                         row.size() - before, group.names.size()));
   }
-  if (const auto* contact = sim_.contact()) {
-    row.insert(row.end(), {energy.contact, static_cast<double>(contact->last().pairs),
-                           contact->last().min_distance, static_cast<double>(contact->rebuilds())});
-    const auto& p = sim_.points();
-    std::vector<Vec<D>> momentum(sim_.body_summaries().size() + 1, Vec<D>::Zero());
-    for (std::size_t i = 0; i < sim_.real_points(); ++i)  // real points; rigid ones stand still
-      momentum[1 + p.body[i]] += (p.density[i] * p.volume[i]) * p.velocity[i];
-    for (std::size_t b = 1; b < momentum.size(); ++b) momentum[0] += momentum[b];
-    for (const auto& m : momentum)
-      for (int d = 0; d < D; ++d) row.push_back(m[d]);
-  }
-  const auto& points = sim_.points();
-  const double delta = sim_.spec().horizon();
-  for (const auto& probe : probes_) {
-    if (probe.field == "pressure") {
-      const auto [p, support] =
-          probe_pressure(*sim_.fluid(), probe.at, delta, sim_.fluid()->full_support());
-      row.push_back(p);
-      row.push_back(support);
-    } else if (probe.field == "fluid_front") {
-      row.push_back(
-          probe_front(sim_.fluid()->points(), probe.axis, probe.min_neighbours, delta, probe.reversed));
-    } else if (probe.field == "damage_front") {
-      row.push_back(probe_damage_front(points, sim_.real_points(), probe.at, probe.direction,
-                                       probe.threshold));
-    } else if (probe.field == "damage") {
-      row.push_back(points.damage[probe.point]);
-    } else {
-      for (int d = 0; d < D; ++d)
-        row.push_back(probe.field == "velocity"
-                          ? points.velocity[probe.point][d]
-                          : points.position[probe.point][d] - points.reference[probe.point][d]);
-    }
-  }
-  if (sim_.is_static()) row.insert(row.end(), {residual, sim_.relaxation_damping()});
   writer_->add_row(row);
 }
 

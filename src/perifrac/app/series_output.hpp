@@ -2,7 +2,10 @@
 // The time series of a run (series.csv, docs/output.md): step, time, energies, damage,
 // the reactions of constrained boundaries, the fluid's and the contact's columns, the
 // probes' columns and, for the static solver, the residual. The columns follow from the
-// case; add_row writes one row of the simulation's current state.
+// case; add_row writes one row of the simulation's current state. Each group of columns is
+// declared once, its names beside the code that computes its values, so the two cannot
+// drift apart (add_row checks that every group wrote as many values as it has names).
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,11 +36,25 @@ class SeriesOutput {
     Vec<D> direction = Vec<D>::Zero();  // damage_front
     double threshold = 0.4;             // damage_front
   };
+  // What a row's groups share, computed once a row.
+  struct RowState {
+    EnergyReport energy;
+    double residual = 0;
+  };
+  struct ColumnGroup {
+    std::vector<std::string> names;
+    std::function<void(const RowState&, std::vector<double>&)> append;  // names.size() values
+  };
 
-  std::vector<std::string> columns();
+  void add_group(std::vector<std::string> names,
+                 std::function<void(const RowState&, std::vector<double>&)> append) {
+    groups_.push_back({std::move(names), std::move(append)});
+  }
+  void declare_columns();
+  void declare_probe(const ProbeSpec& probe);
 
   const Simulation<D>& sim_;
-  std::vector<ProbeColumns> probes_;
+  std::vector<ColumnGroup> groups_;
   std::unique_ptr<SeriesWriter> writer_;
 };
 
