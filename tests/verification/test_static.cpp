@@ -156,7 +156,7 @@ TEST(Aperture, InterpolatesTheLayerDisplacement) {
     ap.normal = Vec3(0, 1, 0);
     ap.symmetric = symmetric;
     ap.samples = 9;
-    const ApertureOutput<2> output(spec, ap, pts, sim.real_points());
+    const ApertureOutput<2> output(spec, ap, pts);
     const auto samples = output.sample(pts);
     ASSERT_EQ(samples.size(), 9u);
     for (std::size_t k = 0; k < samples.size(); ++k) {

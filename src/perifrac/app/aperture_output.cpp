@@ -28,12 +28,12 @@ std::vector<std::pair<double, Index>> layer_by_s(const PointStore<D>& points, st
 
 template <int D>
 ApertureOutput<D>::ApertureOutput(const CaseSpec& spec, const ApertureSpec& aperture,
-                                  const PointStore<D>& points, std::size_t real_count)
+                                  const PointStore<D>& points)
     : spec_(aperture), face_{aperture.a, aperture.b, aperture.normal} {
-  plus_ = layer_by_s<D>(points, real_count, face_, spec.spacing);
+  plus_ = layer_by_s<D>(points, points.owned, face_, spec.spacing);
   if (!aperture.symmetric) {
     const FaceSegment other{aperture.a, aperture.b, -aperture.normal};
-    minus_ = layer_by_s<D>(points, real_count, other, spec.spacing);
+    minus_ = layer_by_s<D>(points, points.owned, other, spec.spacing);
   }
   if (plus_.size() < 2 || (!aperture.symmetric && minus_.size() < 2))
     throw InputError(spec.file, aperture.source.line, aperture.source.column, aperture.source.key,

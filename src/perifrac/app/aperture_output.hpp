@@ -24,9 +24,9 @@ template <int D>
 class ApertureOutput {
  public:
   // Selects the layers (one spacing deep) on both sides, or on the normal's side only
-  // when `symmetric`. Throws InputError if a needed layer holds fewer than two points.
-  ApertureOutput(const CaseSpec& spec, const ApertureSpec& aperture, const PointStore<D>& points,
-                 std::size_t real_count);
+  // when `symmetric`, among the owned points. Throws InputError if a needed layer holds
+  // fewer than two points.
+  ApertureOutput(const CaseSpec& spec, const ApertureSpec& aperture, const PointStore<D>& points);
 
   std::vector<ApertureSample> sample(const PointStore<D>& points) const;
   // CSV: step,time,s,x,y,opening,u_plus,u_minus; one row per sample.

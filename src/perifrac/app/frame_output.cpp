@@ -22,7 +22,7 @@ template <int D>
 void FrameOutput<D>::prepare() {
   (void)selected_fields();  // an unknown field name is bad input: fail before writing anything
   for (const ApertureSpec& aperture : sim_.spec().apertures)  // bad input too: before writing
-    apertures_.emplace_back(sim_.spec(), aperture, sim_.points(), sim_.real_points());
+    apertures_.emplace_back(sim_.spec(), aperture, sim_.points());
 }
 
 template <int D>
