@@ -12,6 +12,7 @@
 #include "perifrac/geometry/lattice.hpp"
 #include "perifrac/solid/bond_builder.hpp"
 #include "perifrac/neighbors/cell_grid.hpp"
+#include "perifrac/solid/crack_opening.hpp"
 #include "perifrac/sync/mirror_sync.hpp"
 
 namespace perifrac {
@@ -36,7 +37,7 @@ Simulation<D>::Simulation(const CaseSpec& spec) : spec_(spec), solid_(laws_, D) 
   options.spacing = spec_.spacing;
   options.lattice_angle_rad = spec_.lattice_angle_deg * std::numbers::pi / 180.0;
   options.partial_volumes = spec_.partial_volumes;
-  bonds_ = build_bonds<D>(points_, laws_, spec_.precracks, options);
+  bonds_ = build_bonds<D>(points_, laws_, spec_.precracks, options, &precrack_cut_);
   solid_.set_mirrors(mirrors_.roots(), mirrors_.reflection_signs());
   for (const auto& [image, root] : mirrors_.roots())
     points_.weighted_volume[image] = points_.weighted_volume[root];
@@ -292,6 +293,12 @@ FieldRegistry Simulation<D>::output_fields() const {
                     corr.output_tensors(static_cast<Index>(i), p, gradient, out);
                   }});
   }
+  // The crack's opening from the broken bonds (solid/crack_opening.hpp), at this frame.
+  auto crack = std::make_shared<CrackOpening<D>>(measure_crack_opening(points_, bonds_, precrack_cut_));
+  registry.add({"crack_opening", 1, [crack](long i, double* out) { out[0] = crack->opening[i]; }});
+  registry.add({"crack_normal", 3, [crack](long i, double* out) {
+                  for (int d = 0; d < 3; ++d) out[d] = d < D ? crack->normal[i][d] : 0.0;
+                }});
   auto energy = std::make_shared<std::vector<double>>(strain_energy_density());
   registry.add({"strain_energy_density", 1,
                 [energy](long i, double* out) { out[0] = (*energy)[i]; }});

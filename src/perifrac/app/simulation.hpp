@@ -64,6 +64,8 @@ class Simulation {
   std::size_t real_points() const { return points_.owned; }
   const PointStore<D>& points() const { return points_; }
   BondFamilies& bonds() { return bonds_; }
+  // The bond shares cut by the precracks, as broken bonds (solid/bond_builder.hpp).
+  const BondFamilies& precrack_cut() const { return precrack_cut_; }
   const std::vector<MaterialLaw>& laws() const { return laws_; }
   const std::vector<BodySummary>& body_summaries() const { return body_summaries_; }
   const BoundarySet<D>& boundaries() const { return boundaries_; }
@@ -111,6 +113,7 @@ class Simulation {
   std::vector<double> density_of_material_;
   PointStore<D> points_;
   BondFamilies bonds_;
+  BondFamilies precrack_cut_;  // the bond shares the precracks took (crack faces)
   BoundarySet<D> boundaries_;
   MirrorLayers<D> mirrors_;
   std::unique_ptr<GhostSync<D>> sync_;  // the sync points' implementation (mirror images)

@@ -139,7 +139,7 @@ bool bond_crosses_precrack(const Vec3& p, const Vec3& q, const PrecrackSpec& cra
 template <int D>
 BondFamilies build_bonds(PointStore<D>& points, const std::vector<MaterialLaw>& laws,
                          const std::vector<PrecrackSpec>& precracks,
-                         const BondBuildOptions& options) {
+                         const BondBuildOptions& options, BondFamilies* cut_by_precracks) {
   const long n = static_cast<long>(points.size());
   const double horizon = options.horizon;
   // With partial volumes the family holds every point whose cell overlaps the
@@ -180,8 +180,8 @@ BondFamilies build_bonds(PointStore<D>& points, const std::vector<MaterialLaw>& 
     return value;
   };
 
-  std::vector<std::vector<Index>> partners(n);
-  std::vector<std::vector<float>> weights(n);
+  std::vector<std::vector<Index>> partners(n), cut_partners(cut_by_precracks ? n : 0);
+  std::vector<std::vector<float>> weights(n), cut_weights(cut_by_precracks ? n : 0);
 #pragma omp parallel for schedule(dynamic, 256)
   for (long i = 0; i < n; ++i) {
     if (points.flags[i] & (kRigid | kFictitious)) continue;
@@ -194,9 +194,17 @@ BondFamilies build_bonds(PointStore<D>& points, const std::vector<MaterialLaw>& 
       double keep = 1.0;
       for (const auto& crack : precracks) {
         keep *= 1.0 - precrack_cut_share(to3(xi_pos), to3(points.reference[j]), crack, D);
-        if (keep <= 0) return;
+        if (keep <= 0) break;
       }
       const double r = xi.norm();
+      if (cut_by_precracks && keep < 1.0) {  // the share the precracks took
+        const double full = share_of(xi);
+        if (full > 0) {
+          cut_partners[i].push_back(j);
+          cut_weights[i].push_back(static_cast<float>(law.influence(r) * full * (1.0 - std::max(keep, 0.0))));
+        }
+      }
+      if (keep <= 0) return;
       const double share = share_of(xi) * keep;
       if (share <= 0) return;
       partners[i].push_back(j);
@@ -223,12 +231,24 @@ BondFamilies build_bonds(PointStore<D>& points, const std::vector<MaterialLaw>& 
     }
     points.weighted_volume[i] = m;
   }
+  if (cut_by_precracks) {
+    BondFamilies& cut = *cut_by_precracks;
+    cut.offset.assign(n + 1, 0);
+    for (long i = 0; i < n; ++i) cut.offset[i + 1] = cut.offset[i] + static_cast<long>(cut_partners[i].size());
+    for (long i = 0; i < n; ++i) {
+      cut.partner.insert(cut.partner.end(), cut_partners[i].begin(), cut_partners[i].end());
+      cut.weight.insert(cut.weight.end(), cut_weights[i].begin(), cut_weights[i].end());
+    }
+    cut.intact.assign(cut.partner.size(), 0);
+  }
   return bonds;
 }
 
 template BondFamilies build_bonds<2>(PointStore<2>&, const std::vector<MaterialLaw>&,
-                                     const std::vector<PrecrackSpec>&, const BondBuildOptions&);
+                                     const std::vector<PrecrackSpec>&, const BondBuildOptions&,
+                                     BondFamilies*);
 template BondFamilies build_bonds<3>(PointStore<3>&, const std::vector<MaterialLaw>&,
-                                     const std::vector<PrecrackSpec>&, const BondBuildOptions&);
+                                     const std::vector<PrecrackSpec>&, const BondBuildOptions&,
+                                     BondFamilies*);
 
 }  // namespace perifrac

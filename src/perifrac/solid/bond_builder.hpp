@@ -11,11 +11,13 @@ namespace perifrac {
 // Families: every other point of the same body with |xi| <= horizon, minus bonds
 // that cross a precrack (a bond through a crack end is kept at half weight,
 // precrack_cut_share). Rigid points get no bonds. Weights are omega * beta * (1 - cut share).
-// Also fills points.weighted_volume (m = sum omega beta |xi|^2 V').
+// Also fills points.weighted_volume (m = sum omega beta |xi|^2 V'). With `cut_by_precracks`,
+// fills it with the shares the precracks took, as broken bonds (weight omega beta cut share,
+// intact 0): the crack's faces for solid/crack_opening, which are not in the families.
 template <int D>
 BondFamilies build_bonds(PointStore<D>& points, const std::vector<MaterialLaw>& laws,
                          const std::vector<PrecrackSpec>& precracks,
-                         const BondBuildOptions& options);
+                         const BondBuildOptions& options, BondFamilies* cut_by_precracks = nullptr);
 
 // The share of the bond p-q cut by the precrack (segment in 2D, parallelogram in 3D):
 // 0 (it does not cross), 1 (it crosses inside), 1/2 through an end (an edge in 3D), the
