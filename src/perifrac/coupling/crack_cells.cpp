@@ -14,7 +14,7 @@ void CrackCells<D>::build(const PointStore<D>& points, const BondFamilies& bonds
   (void)thickness;
   cells.clear();
   const CrackOpening<D> crack = measure_crack_opening(points, bonds, precrack_cut);
-  const std::vector<Mat<D>> F = intact_deformation_gradients(points, bonds);
+  const std::vector<Mat<D>>& F = crack.gradient;
   const double nearest = 1.01 * spacing;
   const bool has_cut = precrack_cut.offset.size() == points.owned + 1;
   auto consider = [&](Index i, Index j) {

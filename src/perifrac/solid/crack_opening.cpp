@@ -7,11 +7,13 @@ namespace perifrac {
 
 template <int D>
 std::vector<Mat<D>> intact_deformation_gradients(const PointStore<D>& points,
-                                                 const BondFamilies& bonds) {
+                                                 const BondFamilies& bonds,
+                                                 const std::vector<std::uint8_t>* only) {
   const long n = static_cast<long>(points.owned);
   std::vector<Mat<D>> F(points.size(), Mat<D>::Identity());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 1024)
   for (long i = 0; i < n; ++i) {
+    if (only && !(*only)[i]) continue;
     Mat<D> K = Mat<D>::Zero(), N = Mat<D>::Zero();
     double scale = 0;
     for (std::int64_t k = bonds.offset[i]; k < bonds.offset[i + 1]; ++k) {
@@ -39,8 +41,23 @@ CrackOpening<D> measure_crack_opening(const PointStore<D>& points, const BondFam
   out.opening.assign(points.size(), 0.0);
   out.normal.assign(points.size(), Vec<D>::Zero());
   out.face.assign(points.size(), 0);
-  const std::vector<Mat<D>> F = intact_deformation_gradients(points, bonds);
   const bool has_cut = precrack_cut.offset.size() == points.owned + 1;
+  // F is needed only at the face points and their partners across: mark them first (a
+  // serial scan; the gradients, the costly part, then cost in proportion to the crack).
+  std::vector<std::uint8_t> needed(points.size(), 0);
+  for (long i = 0; i < n; ++i) {
+    auto mark = [&](Index j) {
+      needed[i] = 1;
+      needed[j] = 1;
+    };
+    for (std::int64_t k = bonds.offset[i]; k < bonds.offset[i + 1]; ++k)
+      if (!bonds.intact[k]) mark(bonds.partner[k]);
+    if (has_cut)
+      for (std::int64_t k = precrack_cut.offset[i]; k < precrack_cut.offset[i + 1]; ++k)
+        mark(precrack_cut.partner[k]);
+  }
+  out.gradient = intact_deformation_gradients(points, bonds, &needed);
+  const std::vector<Mat<D>>& F = out.gradient;
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     // Every broken bond of i: its families' and the precracks' cut shares.
@@ -77,8 +94,10 @@ CrackOpening<D> measure_crack_opening(const PointStore<D>& points, const BondFam
   return out;
 }
 
-template std::vector<Mat<2>> intact_deformation_gradients<2>(const PointStore<2>&, const BondFamilies&);
-template std::vector<Mat<3>> intact_deformation_gradients<3>(const PointStore<3>&, const BondFamilies&);
+template std::vector<Mat<2>> intact_deformation_gradients<2>(const PointStore<2>&, const BondFamilies&,
+                                                             const std::vector<std::uint8_t>*);
+template std::vector<Mat<3>> intact_deformation_gradients<3>(const PointStore<3>&, const BondFamilies&,
+                                                             const std::vector<std::uint8_t>*);
 template CrackOpening<2> measure_crack_opening<2>(const PointStore<2>&, const BondFamilies&,
                                                   const BondFamilies&);
 template CrackOpening<3> measure_crack_opening<3>(const PointStore<3>&, const BondFamilies&,

@@ -23,6 +23,9 @@ struct CrackOpening {
   std::vector<double> opening;     // w [m]; 0 off the crack
   std::vector<Vec<D>> normal;      // unit n (zero off the crack)
   std::vector<std::uint8_t> face;  // 1: the point has broken bonds (a crack face point)
+  // F over the intact bonds, computed for the face points and their broken partners only
+  // (identity elsewhere).
+  std::vector<Mat<D>> gradient;
 };
 
 // Over the owned points; ghosts (mirror images) carry no bonds and read 0. The broken
@@ -34,9 +37,10 @@ CrackOpening<D> measure_crack_opening(const PointStore<D>& points, const BondFam
 
 // The non-local deformation gradient of each point over its intact bonds,
 // F = (sum w Y (x) xi V) K^-1, K = sum w xi (x) xi V; identity where K is singular
-// (fewer than D independent intact bonds).
+// (fewer than D independent intact bonds). With `only`, just where only[i] != 0.
 template <int D>
 std::vector<Mat<D>> intact_deformation_gradients(const PointStore<D>& points,
-                                                 const BondFamilies& bonds);
+                                                 const BondFamilies& bonds,
+                                                 const std::vector<std::uint8_t>* only = nullptr);
 
 }  // namespace perifrac
