@@ -112,7 +112,9 @@ boundary_conditions:
   - {region: {box: {min: [0, 0], max: [4, 0.1]}}, fixed: [y]}
   - {pressure: {value: -1e5, face: [[0, 2], [4, 2]], normal: [0, -1]}, body: body0}
 fluids:
-  - {region: {box: {min: [1, 1], max: [2, 1.2]}}, rho0: 1000, sound_speed: 50, hold_pressure: 1e6}
+  - {region: {box: {min: [1, 1], max: [2, 1.2]}}, rho0: 1000, sound_speed: 50, hold_pressure: 1e6,
+     viscosity: 1e-3}
+coupling: {crack_flow: lubrication, crack_inlet: [0.5, 1], crack_inlet_pressure: 2e6}
 time: {solver: static, tolerance: 1e-8, max_iterations: 5000, safety_factor: 0.9}
 output: {frame_every: 0, series_every: 25}
 )";

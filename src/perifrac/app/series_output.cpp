@@ -123,6 +123,10 @@ void SeriesOutput<D>::declare_columns() {
         for (int d = 0; d < D; ++d) row.push_back(m[d]);
     });
   }
+  if (const auto* crack = sim.crack_flow())
+    add_group({"crack_cells", "crack_volume"}, [crack](const RowState&, std::vector<double>& row) {
+      row.insert(row.end(), {static_cast<double>(crack->cells().cells.size()), crack->filled_volume()});
+    });
   for (const ProbeSpec& probe : sim.spec().probes) declare_probe(probe);
   if (sim.is_static())
     add_group({"residual", "relaxation_damping"}, [&sim](const RowState& s, std::vector<double>& row) {

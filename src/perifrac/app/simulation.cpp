@@ -68,6 +68,15 @@ Simulation<D>::Simulation(const CaseSpec& spec) : spec_(spec), solid_(laws_, D) 
     stable_dt_ = std::min(stable_dt_, fluid_dt);
     auto_dt = std::min(auto_dt, fluid_dt);
   }
+  if (spec_.coupling.crack_flow == CouplingSpec::CrackFlow::lubrication) {
+    CrackFlowOptions crack_options;
+    crack_options.material = fluid_material(spec_.fluids.at(0), spec_.horizon_factor);
+    crack_options.inlet = spec_.coupling.crack_inlet;
+    crack_options.inlet_pressure = spec_.coupling.crack_inlet_pressure;
+    crack_options.spacing = spec_.spacing;
+    crack_options.thickness = D == 2 ? spec_.thickness : 1.0;
+    crack_flow_ = std::make_unique<CrackFlowCoupling<D>>(crack_options);
+  }
   dt_ = spec_.time.dt ? *spec_.time.dt : auto_dt;
   if (spec_.time.solver == SolverKind::static_relaxation) {
     // Fictitious dynamics with a unit step; the physical stable step is still reported.
@@ -299,6 +308,10 @@ FieldRegistry Simulation<D>::output_fields() const {
   registry.add({"crack_normal", 3, [crack](long i, double* out) {
                   for (int d = 0; d < 3; ++d) out[d] = d < D ? crack->normal[i][d] : 0.0;
                 }});
+  if (crack_flow_) {
+    auto p_crack = std::make_shared<std::vector<double>>(crack_flow_->point_pressure(points_.size()));
+    registry.add({"crack_pressure", 1, [p_crack](long i, double* out) { out[0] = (*p_crack)[i]; }});
+  }
   auto energy = std::make_shared<std::vector<double>>(strain_energy_density());
   registry.add({"strain_energy_density", 1,
                 [energy](long i, double* out) { out[0] = (*energy)[i]; }});

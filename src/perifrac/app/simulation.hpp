@@ -12,6 +12,7 @@
 #include "perifrac/bc/boundary_set.hpp"
 #include "perifrac/bc/mirror_layers.hpp"
 #include "perifrac/contact/contact_forces.hpp"
+#include "perifrac/coupling/crack_flow_coupling.hpp"
 #include "perifrac/coupling/held_fluid.hpp"
 #include "perifrac/coupling/wall_coupling.hpp"
 #include "perifrac/fluid/fluid_system.hpp"
@@ -83,6 +84,8 @@ class Simulation {
   }
   // The coupled fluid (null when the case has no fluids).
   const FluidSystem<D>* fluid() const { return fluid_.get(); }
+  // The crack flow (null unless coupling.crack_flow: lubrication).
+  const CrackFlowCoupling<D>* crack_flow() const { return crack_flow_.get(); }
   // The fluid's totals and the points that leaked into a solid (fluid cases only).
   FluidReport fluid_report() const;
   // Contact forces between solid points (null when the case has no `contact`).
@@ -122,6 +125,7 @@ class Simulation {
   std::unique_ptr<WallCoupling<D>> walls_;         // with fluid_
   std::unique_ptr<HeldFluidFollower<D>> held_;     // with fluid_
   std::vector<RegionPtr> rigid_regions_;           // penetration count of the fluid
+  std::unique_ptr<CrackFlowCoupling<D>> crack_flow_;  // coupling.crack_flow: lubrication
   std::unique_ptr<ContactForces<D>> contact_;  // case `contact` only
   std::unique_ptr<DynamicRelaxation<D>> relaxation_;  // time.solver static only
   std::vector<BodySummary> body_summaries_;

@@ -64,6 +64,7 @@ void Simulation<D>::relax_step() {
 //  solid force pass; damage                 -> sync damage
 //  contact (internal force)
 //  fluid and walls (fluid_forces below)
+//  crack flow: cells of the broken bonds, their pressures
 template <int D>
 void Simulation<D>::compute_forces(bool allow_breaking) {
   broken_halves_ += solid_.state_pass(points_, bonds_, allow_breaking);
@@ -73,6 +74,8 @@ void Simulation<D>::compute_forces(bool allow_breaking) {
   sync_->damage(points_);
   if (contact_) contact_->add_forces(points_, bonds_);  // internal: part of internal_force
   if (fluid_) fluid_forces();
+  // The crack flow on the cells of this step's broken bonds (after the damage sync).
+  if (crack_flow_) crack_flow_->evaluate(points_, bonds_, precrack_cut_);
 }
 
 template <int D>
@@ -173,6 +176,7 @@ void Simulation<D>::apply_loads() {
   }
   boundaries_.add_body_forces(points_, step_);
   if (fluid_ && !fluid_->empty()) walls_->add_reaction(points_);
+  if (crack_flow_) crack_flow_->add_loads(points_, points_.force);  // the crack's fluid on its faces
 }
 
 template class Simulation<2>;

@@ -81,8 +81,18 @@ void read_fluids(const CaseContext& ctx, const MapView& root, RegionReader& regi
   }
   if (auto section = root.get("coupling")) {
     const MapView m(ctx, *section);
-    for (const char* key : {"wall_model", "slip", "mirror_walls"})
+    for (const char* key : {"wall_model", "slip", "mirror_walls", "crack_flow", "crack_inlet",
+                            "crack_inlet_pressure"})
       read_field(ctx, m, coupling_params(), key, spec.coupling, dimension);
+    if (auto e = m.get("crack_flow");
+        e && spec.coupling.crack_flow == CouplingSpec::CrackFlow::lubrication) {
+      if (spec.fluids.empty() || !(spec.fluids[0].viscosity > 0))
+        ctx.fail(e->key, e->path,
+                 "crack_flow: lubrication takes the first fluid's equation of state and "
+                 "viscosity: give a fluid with viscosity > 0");
+      if (!m.get("crack_inlet_pressure"))
+        ctx.fail(e->key, e->path, "crack_flow: lubrication needs crack_inlet and crack_inlet_pressure");
+    }
   }
 }
 
@@ -107,7 +117,8 @@ std::string fluids_yaml(const CaseSpec& spec) {
       put("    " + field_line(params, key, f, dim));
   }
   put("coupling:");
-  for (const char* key : {"wall_model", "slip", "mirror_walls"})
+  for (const char* key : {"wall_model", "slip", "mirror_walls", "crack_flow", "crack_inlet",
+                          "crack_inlet_pressure"})
     put("  " + field_line(coupling_params(), key, spec.coupling, dim));
   return out;
 }

@@ -114,7 +114,14 @@ void read_apertures(const CaseContext& ctx, const MapView& root, int dimension, 
 }
 
 void check_static_case(const CaseContext& ctx, const MapView& root, const CaseSpec& spec) {
-  if (spec.time.solver != SolverKind::static_relaxation) return;
+  if (spec.time.solver != SolverKind::static_relaxation) {
+    if (spec.coupling.crack_flow == CouplingSpec::CrackFlow::lubrication) {
+      const Entry e = *MapView(ctx, root.require("coupling")).get("crack_flow");
+      ctx.fail(e.value, e.path, "crack_flow: lubrication runs with time.solver: static only (the "
+                                "dynamic coupling is not written yet)");
+    }
+    return;
+  }
   const Entry solver = *MapView(ctx, root.require("time")).get("solver");
   // A fluid takes part in a static solve only when held at a pressure (hold_pressure): it
   // then loads the solids through the coupling while they relax; a free fluid has no

@@ -140,6 +140,18 @@ const Section<CouplingSpec>& coupling_params() {
            .choices = "no_slip|free_slip", .choice_noun = "slip"},
           {.key = "mirror_walls", .type = T::boolean, .access = &C::mirror_walls, .bounds = {},
            .doc = "mirror images of the solid (symmetry planes) are walls of the fluid"},
+          {.key = "crack_flow", .type = T::choice,
+           .access = ChoiceAccess<C>{
+               [](const C& c) { return static_cast<int>(c.crack_flow); },
+               [](C& c, int i) { c.crack_flow = static_cast<C::CrackFlow>(i); }},
+           .bounds = {},
+           .doc = "none (the paper's fluid points only) or lubrication (cubic-law flow on the "
+                  "broken bonds' crack cells; static solver)",
+           .choices = "none|lubrication", .choice_noun = "crack flow"},
+          {.key = "crack_inlet", .type = T::vector, .access = &C::crack_inlet, .bounds = {},
+           .doc = "crack flow: the crack cell nearest this point is held at crack_inlet_pressure [m]"},
+          {.key = "crack_inlet_pressure", .type = T::number, .access = &C::crack_inlet_pressure,
+           .bounds = {}, .doc = "crack flow: the pressure at crack_inlet [Pa]"},
       }};
   return s;
 }

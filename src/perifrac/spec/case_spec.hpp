@@ -195,6 +195,15 @@ struct CouplingSpec {
   // Mirror images of the solid (symmetry planes) act as walls of the fluid where no fluid
   // point lies within dx/2 of them (docs/coupling.md, "Symmetry planes").
   bool mirror_walls = true;
+  // Crack flow (docs/coupling.md, "Crack flow"): none keeps the paper's method (the fluid's
+  // points are the only fluid); lubrication carries fluid in the cracks on the crack cells of
+  // the broken bonds with the cubic law (static solver only for now; the first fluid's
+  // equation of state and viscosity). The cell nearest crack_inlet is held at
+  // crack_inlet_pressure [Pa].
+  enum class CrackFlow { none, lubrication };
+  CrackFlow crack_flow = CrackFlow::none;
+  Vec3 crack_inlet = Vec3::Zero();
+  double crack_inlet_pressure = 0;
 };
 
 // The opening of a crack along a face segment (2D), written to CSV (docs/case-file.md).
