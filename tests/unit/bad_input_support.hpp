@@ -1,7 +1,8 @@
 #pragma once
 // The bad-input fixtures, for the reader's tests (test_case_reader.cpp) and the command's
-// (test_cli.cpp): tests/bad_input, cases the reader rejects, and tests/bad_input_setup,
-// cases the reader accepts and the run's set-up rejects. The first line of every file is
+// (test_cli.cpp): tests/bad_input, cases the reader rejects; tests/bad_input_setup, cases
+// the reader accepts and the fluid's set-up rejects (the inflow); tests/bad_input_run, cases
+// the reader accepts and the run rejects before its first step (step counts, output fields). The first line of every file is
 // "# expect: LINE [KEY]": the error names that line of the file and, with KEY, a key that
 // contains KEY (without, no key).
 #include <gtest/gtest.h>
@@ -23,7 +24,7 @@ struct BadInput {
   fs::path path;
   int line = 0;     // 0: the first line is not "# expect: LINE [KEY]"
   std::string key;  // empty: the error names no key
-  bool setup = false;  // from tests/bad_input_setup
+  bool setup = false;  // from tests/bad_input_setup or tests/bad_input_run
 };
 
 // gtest prints a parameter with this (instead of its bytes).
@@ -36,7 +37,7 @@ inline std::vector<BadInput> files(const std::string& dir) {
   for (const auto& entry : fs::directory_iterator(fs::path(PERIFRAC_SOURCE_DIR) / "tests" / dir)) {
     BadInput bad;
     bad.path = entry.path();
-    bad.setup = dir == "bad_input_setup";
+    bad.setup = dir != "bad_input";
     std::ifstream in(entry.path());
     std::string first, hash, tag;
     std::getline(in, first);

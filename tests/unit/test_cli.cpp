@@ -117,7 +117,7 @@ std::vector<fs::path> files_in(const fs::path& dir, const std::string& extension
   return files;
 }
 
-// ---- every tests/bad_input and tests/bad_input_setup file: exit 2, its message on stderr
+// ---- every tests/bad_input, tests/bad_input_setup and tests/bad_input_run file: exit 2, its message on stderr
 // (FILE:LINE:COL: error: ..., with "(key: KEY...)" where the file names a key), no output
 // folder ----
 
@@ -125,7 +125,8 @@ using bad_input::BadInput;
 
 std::vector<BadInput> bad_files() {
   std::vector<BadInput> out = bad_input::files("bad_input");
-  for (const BadInput& bad : bad_input::files("bad_input_setup")) out.push_back(bad);
+  for (const char* dir : {"bad_input_setup", "bad_input_run"})
+    for (const BadInput& bad : bad_input::files(dir)) out.push_back(bad);
   return out;
 }
 
@@ -160,10 +161,40 @@ INSTANTIATE_TEST_SUITE_P(Cli, BadInputCommand, ::testing::ValuesIn(bad_files()),
 
 // Every file of both folders is a test above (not only some of them).
 TEST(Cli, EveryBadInputIsChecked) {
-  const int files = bad_input::entries("bad_input") + bad_input::entries("bad_input_setup");
+  const int files = bad_input::entries("bad_input") + bad_input::entries("bad_input_setup") +
+                    bad_input::entries("bad_input_run");
   EXPECT_GT(bad_input::entries("bad_input_setup"), 0);
+  EXPECT_GT(bad_input::entries("bad_input_run"), 0);
   EXPECT_EQ(bad_input::tests_in_suite("Cli/BadInputCommand"), files);
+  EXPECT_EQ(bad_input::tests_in_suite("Cli/BadSetupCheck"),
+            bad_input::entries("bad_input_setup") + bad_input::entries("bad_input_run"));
 }
+
+// `check` rejects what the run rejects before its first step (tests/bad_input_setup: the
+// inflow; tests/bad_input_run: step counts, unknown output fields), with the same
+// FILE:LINE:COL: message and exit 2.
+class BadSetupCheck : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadSetupCheck, ExitsTwoWithItsMessage) {
+  const BadInput& bad = GetParam();
+  TempDir dir;
+  const Result r = perifrac({"check", bad.path.string()}, dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  const std::string prefix = bad.path.string() + ":" + std::to_string(bad.line) + ":";
+  EXPECT_EQ(r.err.rfind(prefix, 0), 0u) << r.err;
+  EXPECT_TRUE(contains(r.err.substr(0, r.err.find('\n')), "(key: " + bad.key)) << r.err;
+}
+
+std::vector<BadInput> setup_files() {
+  std::vector<BadInput> out = bad_input::files("bad_input_setup");
+  for (const BadInput& bad : bad_input::files("bad_input_run")) out.push_back(bad);
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cli, BadSetupCheck, ::testing::ValuesIn(setup_files()),
+                         [](const ::testing::TestParamInfo<BadInput>& param) {
+                           return bad_input::test_name(param.param);
+                         });
 
 TEST(Cli, CheckRejectsABadCase) {
   TempDir dir;

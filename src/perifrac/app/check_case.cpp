@@ -1,5 +1,6 @@
 // `perifrac check`: reads the case, builds it and prints what a run would hold (points,
-// bonds, fluid, materials, time step, contact, memory) without running it.
+// bonds, fluid, materials, time step, contact, memory) without running it; it rejects
+// what `run` would reject before its first step.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include "perifrac/app/commands.hpp"
 #include "perifrac/app/exit_codes.hpp"
 #include "perifrac/app/fracture_report.hpp"
+#include "perifrac/app/frame_output.hpp"
 #include "perifrac/app/simulation.hpp"
 
 namespace perifrac {
@@ -16,6 +18,9 @@ namespace {
 template <int D>
 int check_dimension(const CaseSpec& spec) {
   Simulation<D> sim(spec);
+  // What the run's frames would reject (output.fields, the apertures' layers), `check`
+  // rejects too, with the same message.
+  FrameOutput<D>(sim, "", "").prepare();
   fmt::print("case: {} ({}D{})\n", spec.file, D,
              D == 2 ? fmt::format(", plane strain, thickness {} m", spec.thickness) : "");
   fmt::print("spacing {:.6g} m, horizon {:.6g} m ({} x spacing)\n", spec.spacing, spec.horizon(),

@@ -31,7 +31,8 @@ FieldRegistry FrameOutput<D>::selected_fields() const {
   const std::vector<std::string>& wanted = sim_.spec().output.fields;
   if (wanted.empty()) return all;
   FieldRegistry chosen;
-  for (const std::string& name : wanted) {
+  for (std::size_t k = 0; k < wanted.size(); ++k) {
+    const std::string& name = wanted[k];
     bool found = false;
     for (const OutputField& field : all.fields)
       if (field.name == name) {
@@ -41,7 +42,11 @@ FieldRegistry FrameOutput<D>::selected_fields() const {
     if (!found) {
       std::string known;
       for (const OutputField& field : all.fields) known += (known.empty() ? "" : ", ") + field.name;
-      throw InputError(sim_.spec().file, 0, 0, "output.fields",
+      // The entry's place in the case file (none for a spec built in code, or from --set).
+      const std::vector<SourceRef>& sources = sim_.spec().output.field_sources;
+      const SourceRef where = k < sources.size() ? sources[k] : SourceRef{0, 0, "output.fields"};
+      throw InputError(where.line > 0 || k >= sources.size() ? sim_.spec().file : "--set", where.line,
+                       where.column, where.key,
                        "unknown output field '" + name + "' (fields: " + known + ")");
     }
   }

@@ -8,6 +8,7 @@
 #include <memory>
 #include <numbers>
 
+#include "perifrac/app/step_count.hpp"
 #include "perifrac/core/error.hpp"
 #include "perifrac/geometry/lattice.hpp"
 #include "perifrac/solid/bond_builder.hpp"
@@ -76,7 +77,7 @@ Simulation<D>::Simulation(const CaseSpec& spec) : spec_(spec), solid_(laws_, D) 
   } else if (spec_.time.steps)
     total_steps_ = *spec_.time.steps;
   else
-    total_steps_ = static_cast<long>(std::ceil(*spec_.time.end_time / dt_ - 1e-9));
+    total_steps_ = steps_to_end_time(spec_, dt_, stable_dt_);  // refuses 0, overflow, non-finite
 }
 
 template <int D>

@@ -91,9 +91,12 @@ class Reader {
     // steps: 0 is allowed: the run evaluates and writes the initial state only.
     if (leaf_name(stop[0].path) == "steps")
       spec_.time.steps = read_integer(ctx_, stop[0], params.field("steps").bounds);
-    else
+    else {
       spec_.time.end_time = read_number(ctx_, stop[0], params.field("end_time").bounds);
+      spec_.time.end_time_source = ctx_.ref(stop[0].value, stop[0].path);
+    }
     read_field(ctx_, m, params, "dt", spec_.time);
+    if (const auto dt = m.get("dt")) spec_.time.dt_source = ctx_.ref(dt->value, dt->path);
   }
 
   void read_output() {
@@ -112,6 +115,7 @@ class Reader {
         if (std::find(out.fields.begin(), out.fields.end(), name) != out.fields.end())
           ctx_.fail(f.value, f.path, fmt::format("field '{}' is listed twice", name));
         out.fields.push_back(name);
+        out.field_sources.push_back(ctx_.ref(f.value, f.path));
       }
     }
   }

@@ -231,12 +231,14 @@ struct TimeSpec {
   std::optional<double> end_time;
   std::optional<long> steps;  // dynamic: exactly one of end_time / steps is set after
                               // reading; 0: evaluate the initial state only. static: neither.
+  SourceRef end_time_source, dt_source;  // where they are, for the set-up's messages
 };
 
 struct OutputSpec {
   long frame_every = 0;   // steps between VTU frames (0: only first and last)
   long series_every = 0;  // steps between CSV rows (0: same as frame_every)
   std::vector<std::string> fields;  // empty: all
+  std::vector<SourceRef> field_sources;  // where each of `fields` is, for the set-up's messages
 };
 
 struct CaseSpec {

@@ -1,0 +1,7 @@
+# expect: 7 time.end_time
+dimension: 2
+discretization: {spacing: 0.001}
+materials: {m: {density: 1e-300, youngs_modulus: 1e9, poisson_ratio: 0.25}}
+bodies:
+  - {name: square, material: m, region: {box: {min: [0, 0], max: [0.01, 0.01]}}}
+time: {end_time: 1e-3}
