@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "perifrac/app/fracture_report.hpp"
+#include "perifrac/app/state_hash.hpp"
 #include "perifrac/io/atomic_file.hpp"
 
 namespace fs = std::filesystem;
@@ -26,6 +27,7 @@ void write_run_summary(const Simulation<D>& sim, const std::string& dir, const R
   summary["dt"] = sim.dt();
   summary["stable_dt"] = sim.stable_dt();
   summary["time"] = sim.time();
+  summary["state_hash"] = state_hash(sim);
   summary["horizon"] = sim.spec().horizon();
   summary["wall_seconds"] = state.wall_seconds;
   summary["threads"] = omp_get_max_threads();

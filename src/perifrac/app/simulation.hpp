@@ -64,6 +64,7 @@ class Simulation {
   std::size_t real_points() const { return points_.owned; }
   const PointStore<D>& points() const { return points_; }
   BondFamilies& bonds() { return bonds_; }
+  const BondFamilies& bonds() const { return bonds_; }
   const std::vector<MaterialLaw>& laws() const { return laws_; }
   const std::vector<BodySummary>& body_summaries() const { return body_summaries_; }
   const BoundarySet<D>& boundaries() const { return boundaries_; }
