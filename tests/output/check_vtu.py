@@ -48,7 +48,7 @@ def run_case(binary: str, case: Path, out: Path, chk: Checker) -> bool:
     # nothing, so start from an empty one.
     if out.exists():
         shutil.rmtree(out)
-    cmd = [binary, "run", str(case), "-o", str(out), "--set", "time.end_time=6e-6", "--set", "output.frame_every=5"]
+    cmd = [binary, "run", str(case), "-o", str(out), "--overwrite", "--set", "time.end_time=6e-6", "--set", "output.frame_every=5"]
     print("running:", " ".join(cmd), flush=True)
     try:
         proc = subprocess.run(cmd, capture_output=True, text=True, timeout=RUN_TIMEOUT_S)

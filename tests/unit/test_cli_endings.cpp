@@ -1,11 +1,21 @@
-// How a run ends, as the user sees it: summary.json's state_hash.
+// How a run ends, as the user sees it: summary.json's state_hash and status on every ending
+// (completed, failed, interrupted), SIGTERM/SIGINT, an output folder that holds another run,
+// and step counts that cannot be run.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
 
+#include <chrono>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cli_support.hpp"
 #include "perifrac/app/state_hash.hpp"
+
+extern char** environ;
 
 namespace perifrac {
 namespace {
@@ -69,6 +79,164 @@ TEST(StateHash, CoversTheFluid) {
   EXPECT_EQ(hash_of_run(dir, "tank.yaml", "t2", 2), one);
   // The solid is rigid and does not move: only the fluid's state tells the steps apart.
   EXPECT_NE(hash_of_run(dir, "tank.yaml", "t11", 1, {"time.steps=11"}), one);
+}
+
+}  // namespace
+}  // namespace perifrac
+
+namespace perifrac {
+namespace {
+
+using namespace cli;  // the helpers of cli_support.hpp
+namespace fs = std::filesystem;
+
+// Starts `perifrac ARGS --threads 1` in the background, stdout and stderr to files in
+// `dir`, SIGTERM and SIGINT at their default (the test may run where they are ignored).
+pid_t start_perifrac(const std::vector<std::string>& args, const TempDir& dir) {
+  std::vector<std::string> words = {PERIFRAC_BINARY};
+  words.insert(words.end(), args.begin(), args.end());
+  words.push_back("--threads");
+  words.push_back("1");
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
+  posix_spawn_file_actions_addopen(&files, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&files, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t defaults;
+  sigemptyset(&defaults);
+  sigaddset(&defaults, SIGTERM);
+  sigaddset(&defaults, SIGINT);
+  posix_spawnattr_setsigdefault(&attributes, &defaults);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
+  pid_t pid = -1;
+  const int failed = posix_spawn(&pid, argv[0], &files, &attributes, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&files);
+  posix_spawnattr_destroy(&attributes);
+  return failed ? -1 : pid;
+}
+
+// Waits up to `seconds` for `done`, polling.
+template <typename Done>
+bool wait_for(Done done, double seconds) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
+class StopSignal : public ::testing::TestWithParam<int> {};
+
+TEST_P(StopSignal, FinishesTheStepWritesTheOutputAndExitsFive) {
+  const int signal_number = GetParam();
+  TempDir dir;
+  write(dir / "long.yaml", kTinyCase);
+  const fs::path out = dir / "out";
+  // 10^8 steps (minutes): the signal comes long before the end.
+  const pid_t pid = start_perifrac({"run", (dir / "long.yaml").string(), "-o", out.string(), "--set",
+                                    "time.steps=100000000", "--set", "output.frame_every=200",
+                                    "--set", "output.series_every=7"}, dir);
+  ASSERT_GT(pid, 0);
+  // Frame 1 (step 200) on disk: the run is stepping.
+  const bool stepping = wait_for([&] { return fs::exists(out / "frames" / "long_000001.vtu"); }, 60);
+  if (!stepping) ::kill(pid, SIGKILL);
+  ASSERT_TRUE(stepping) << slurp(dir / "stderr.txt");
+  ASSERT_EQ(::kill(pid, signal_number), 0);
+  int status = 0;
+  const bool ended = wait_for([&] { return ::waitpid(pid, &status, WNOHANG) == pid; }, 60);
+  if (!ended) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+  }
+  ASSERT_TRUE(ended) << "no exit within 60 s of the signal";
+  const std::string err = slurp(dir / "stderr.txt");
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping cleanly\n" << err;
+  EXPECT_EQ(WEXITSTATUS(status), 5) << err;
+  EXPECT_TRUE(contains(err, "interrupted by")) << err;
+
+  const nlohmann::json summary = read_json(out / "summary.json");
+  EXPECT_EQ(summary.value("status", ""), "interrupted");
+  EXPECT_EQ(summary.value("message", ""), signal_number == SIGINT ? "SIGINT" : "SIGTERM");
+  const long steps = summary.value("steps", -1L);
+  EXPECT_GE(steps, 200);
+  EXPECT_LT(steps, 100000000);
+  EXPECT_EQ(summary.value("state_hash", "").size(), 16u);
+  // series.csv is whole and ends with the row of the last step taken (whatever series_every).
+  std::istringstream series(slurp(out / "series.csv"));
+  std::string header, line, last;
+  std::getline(series, header);
+  EXPECT_EQ(header.rfind("step,time,", 0), 0u) << header;
+  long rows = 0;
+  while (std::getline(series, line))
+    if (!line.empty()) {
+      last = line;
+      ++rows;
+    }
+  EXPECT_GT(rows, 2);
+  EXPECT_EQ(last.substr(0, last.find(',')), std::to_string(steps)) << last;
+  // The frame of the last step is written too, and the .pvd lists every frame.
+  const std::vector<fs::path> frames = files_in(out / "frames", ".vtu");
+  EXPECT_EQ(static_cast<long>(frames.size()), summary.value("frames", -1L));
+  const std::string pvd = slurp(out / "long.pvd");
+  for (const fs::path& frame : frames) EXPECT_TRUE(contains(pvd, frame.filename().string())) << frame;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cli, StopSignal, ::testing::Values(SIGTERM, SIGINT),
+                         [](const ::testing::TestParamInfo<int>& param) {
+                           return std::string(param.param == SIGINT ? "SIGINT" : "SIGTERM");
+                         });
+
+TEST(OutputFolder, AnotherRunIsRefusedWithoutOverwrite) {
+  TempDir dir;
+  write(dir / "tiny.yaml", kTinyCase);
+  const fs::path out = dir / "out";
+  ASSERT_EQ(perifrac({"run", (dir / "tiny.yaml").string(), "-o", out.string()}, dir).code, 0);
+  const std::string summary = slurp(out / "summary.json");
+  const Result again = perifrac({"run", (dir / "tiny.yaml").string(), "-o", out.string()}, dir);
+  EXPECT_EQ(again.code, 2) << again.err;
+  EXPECT_EQ(again.err.rfind(out.string() + ": error: ", 0), 0u) << again.err;
+  EXPECT_TRUE(contains(again.err, "--overwrite")) << again.err;
+  EXPECT_EQ(slurp(out / "summary.json"), summary) << "the refused run must not touch the folder";
+  EXPECT_EQ(files_in(out / "frames", ".vtu").size(), 3u);
+
+  // A run killed before its summary leaves case.resolved.yaml: that is a run too.
+  fs::remove(out / "summary.json");
+  EXPECT_EQ(perifrac({"run", (dir / "tiny.yaml").string(), "-o", out.string()}, dir).code, 2);
+}
+
+TEST(OutputFolder, OverwriteRemovesThatRunsFilesOnly) {
+  TempDir dir;
+  write(dir / "tiny.yaml", kTinyCase);
+  write(dir / "other.yaml", kTinyCase);
+  const fs::path out = dir / "out";
+  ASSERT_EQ(perifrac({"run", (dir / "tiny.yaml").string(), "-o", out.string()}, dir).code, 0);
+  ASSERT_EQ(files_in(out / "frames", ".vtu").size(), 3u);
+  // Files perifrac did not write stay, whatever they look like; its leftovers go.
+  write(out / "notes.txt", "mine");
+  write(out / "frames" / "mine.vtu", "mine");
+  write(out / "frames" / "tiny_final.vtu", "mine");
+  write(out / "summary.json.tmp.12345", "{");
+  write(out / "aperture_slot.csv", "old");
+  // Another case (stem "other") into the same folder, 10 steps, frames at 0 and 10 only.
+  const Result r = perifrac({"run", (dir / "other.yaml").string(), "-o", out.string(), "--overwrite",
+                             "--set", "time.steps=10", "--set", "output.frame_every=0"}, dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(read_json(out / "summary.json").value("steps", 0L), 10);
+  EXPECT_FALSE(fs::exists(out / "tiny.pvd"));
+  EXPECT_TRUE(fs::exists(out / "other.pvd"));
+  EXPECT_FALSE(fs::exists(out / "summary.json.tmp.12345"));
+  EXPECT_FALSE(fs::exists(out / "aperture_slot.csv"));
+  EXPECT_EQ(slurp(out / "notes.txt"), "mine");
+  std::vector<std::string> names;
+  for (const fs::path& frame : files_in(out / "frames", ".vtu")) names.push_back(frame.filename().string());
+  EXPECT_EQ(names, (std::vector<std::string>{"mine.vtu", "other_000000.vtu", "other_000001.vtu",
+                                             "tiny_final.vtu"}));
 }
 
 }  // namespace

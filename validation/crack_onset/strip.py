@@ -141,7 +141,7 @@ def run_strip(case: dict, info: dict, out: Path, perifrac: Path, frames: int = 1
     case["output"] = {"frame_every": max(1, steps // frames), "series_every": max(1, steps // 2000),
                       "fields": ["strain_energy_density", "volume", "displacement", "damage"]}
     path.write_text(yaml.safe_dump(case, sort_keys=False))
-    proc = subprocess.run([str(perifrac), "run", str(path), "-o", str(out / "run"), "--threads", "1"],
+    proc = subprocess.run([str(perifrac), "run", str(path), "-o", str(out / "run"), "--overwrite", "--threads", "1"],
                           capture_output=True, text=True)
     if proc.returncode not in (0, 3):
         raise RuntimeError(proc.stderr[-3000:])

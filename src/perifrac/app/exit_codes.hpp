@@ -1,8 +1,8 @@
 #pragma once
-// The exit codes of the commands (commands.hpp): reads the case and runs `body` on it,
-// mapping bad input to 2 (the reader's message, FILE:LINE: first, on stderr), a numerical
-// failure to 3 and anything else to 1; `body` returns 0, or 4 for a static solve that did
-// not converge.
+// The exit codes of the commands (commands.hpp, docs/output.md): reads the case and runs
+// `body` on it, mapping bad input to 2 (the reader's message, FILE:LINE: first, on stderr),
+// a numerical failure to 3 and anything else to 1; `body` returns 0, 4 for a static solve
+// that did not converge, or 5 for a run stopped by SIGTERM or SIGINT.
 #include <fmt/format.h>
 #include <omp.h>
 
@@ -14,6 +14,16 @@
 
 namespace perifrac {
 
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitInternal = 1;      // anything unforeseen (a failed write, memory)
+inline constexpr int kExitBadInput = 2;      // the case, the options or the output folder
+inline constexpr int kExitNumerical = 3;     // NumericalError: the state went unstable
+inline constexpr int kExitNotConverged = 4;  // static: max_iterations above the tolerance
+// SIGTERM or SIGINT: the current step finished, output and summary.json ("interrupted")
+// written. A code of its own, not 128 + signal: the process was not killed, and a script
+// can tell a clean stop from a kill.
+inline constexpr int kExitInterrupted = 5;
+
 template <typename Body>
 inline int with_error_handling(const RunOptions& options, Body&& body) {
   try {
@@ -22,13 +32,13 @@ inline int with_error_handling(const RunOptions& options, Body&& body) {
     return body(spec);
   } catch (const InputError& error) {
     fmt::print(stderr, "{}\n", error.what());
-    return 2;
+    return kExitBadInput;
   } catch (const NumericalError& error) {
     fmt::print(stderr, "perifrac: error: {}\n", error.what());
-    return 3;
+    return kExitNumerical;
   } catch (const std::exception& error) {
     fmt::print(stderr, "perifrac: error: {}\n", error.what());
-    return 1;
+    return kExitInternal;
   }
 }
 

@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   add_common(run);
   run->add_option("-o,--output", options.output_dir,
                   "output folder (default: beside the case, named after it)");
+  run->add_flag("--overwrite", options.overwrite,
+                "replace the files of another run in the output folder (else refused, exit 2)");
   CLI::App* check = app.add_subcommand("check", "validate a case and print its size, without running");
   add_common(check);
   CLI::App* keys = app.add_subcommand(

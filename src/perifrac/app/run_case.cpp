@@ -1,11 +1,13 @@
 // `perifrac run`: drives a Simulation through its steps (dynamic) or iterations (static)
 // and writes the output folder: the resolved case, frames (frame_output.hpp), the time
-// series (series_output.hpp) and summary.json (run_summary.hpp). Exit codes:
-// exit_codes.hpp.
+// series (series_output.hpp) and summary.json (run_summary.hpp), the last on every ending
+// (completed, not_converged, interrupted, failed). Exit codes: exit_codes.hpp.
 #include <fmt/format.h>
 #include <omp.h>
 
 #include <algorithm>
+#include <csignal>
+#include <exception>
 #include <filesystem>
 #include <memory>
 #include <utility>
@@ -14,11 +16,13 @@
 #include "perifrac/app/exit_codes.hpp"
 #include "perifrac/app/fracture_report.hpp"
 #include "perifrac/app/frame_output.hpp"
+#include "perifrac/app/output_folder.hpp"
 #include "perifrac/app/progress.hpp"
 #include "perifrac/app/run_status.hpp"
 #include "perifrac/app/run_summary.hpp"
 #include "perifrac/app/series_output.hpp"
 #include "perifrac/app/simulation.hpp"
+#include "perifrac/app/stop_signal.hpp"
 #include "perifrac/core/error.hpp"
 #include "perifrac/io/atomic_file.hpp"
 #include "perifrac/io/case_reader.hpp"
@@ -29,11 +33,15 @@ namespace perifrac {
 
 namespace {
 
+// How the steps (or iterations) ended, when no exception ended them.
+enum class Ending { completed, not_converged, interrupted };
+
 template <int D>
 class CaseRunner {
  public:
-  CaseRunner(Simulation<D>& sim, std::string out_dir, std::string stem)
-      : sim_(sim), out_(std::move(out_dir)), frames_(sim, out_, std::move(stem)) {}
+  CaseRunner(Simulation<D>& sim, std::string out_dir, std::string stem, bool overwrite)
+      : sim_(sim), out_(std::move(out_dir)), stem_(std::move(stem)), overwrite_(overwrite),
+        frames_(sim, out_, stem_) {}
 
   int run(const std::string& resolved_yaml);
 
@@ -41,14 +49,27 @@ class CaseRunner {
   void write_summary(const std::string& status, const std::string& message, double wall) {
     write_run_summary(sim_, out_, {status, message, wall, frames_.frames(), residual_, converged_});
   }
-  // time.solver static: relax until the residual is below the tolerance; true if it is.
-  bool relax(long series_every, long frame_every, Progress& progress);
+  void print_setup() const;
+  // The steps, until the end or a stop signal (stop_signal.hpp).
+  Ending advance(Progress& progress);
+  // time.solver static: relax until the residual is below the tolerance, max_iterations or
+  // a stop signal.
+  Ending relax(Progress& progress);
   double relative_residual();
+  // The series row and the frame of the current step, each if due (or `last`), so that the
+  // output of the last step taken is always on disk.
+  void record(bool last);
+  // Interrupted: the current step's row and frame as at a last step, and the log line.
+  void record_interruption(Progress& progress);
 
   Simulation<D>& sim_;
   std::string out_;
+  std::string stem_;
+  bool overwrite_;
   FrameOutput<D> frames_;
   std::unique_ptr<SeriesOutput<D>> series_;
+  long frame_every_ = 1, series_every_ = 1;
+  long last_row_ = -1, last_frame_ = -1;  // the steps of the latest row and frame written
   double residual_ = 0;           // static: relative residual of the current iterate
   double initial_force_norm_ = 0; // static: ||F|| at iteration 0 (fallback reference)
   bool converged_ = false;
@@ -62,7 +83,32 @@ double CaseRunner<D>::relative_residual() {
 }
 
 template <int D>
-bool CaseRunner<D>::relax(long series_every, long frame_every, Progress& progress) {
+void CaseRunner<D>::record(bool last) {
+  const long step = sim_.step_index();
+  if ((step % series_every_ == 0 || last) && last_row_ != step) {
+    series_->add_row(residual_);
+    last_row_ = step;
+  }
+  if ((step % frame_every_ == 0 || last) && last_frame_ != step) {
+    frames_.write();
+    series_->flush();
+    last_frame_ = step;
+  }
+}
+
+template <int D>
+void CaseRunner<D>::record_interruption(Progress& progress) {
+  record(true);
+  series_->flush();
+  const int signal = stop_signal();
+  fmt::print(stderr, "\nperifrac: interrupted by {} at {} {} (t = {:.6g} s), wall {:.1f} s; output "
+             "written up to it\n", signal == SIGINT ? "SIGINT" : "SIGTERM",
+             sim_.is_static() ? "iteration" : "step", sim_.step_index(), sim_.time(),
+             progress.elapsed_seconds());
+}
+
+template <int D>
+Ending CaseRunner<D>::relax(Progress& progress) {
   const long limit = sim_.spec().time.max_iterations;
   const double tolerance = sim_.spec().time.tolerance;
   const long log_every = std::max(1L, limit / 20);
@@ -73,38 +119,50 @@ bool CaseRunner<D>::relax(long series_every, long frame_every, Progress& progres
   };
   residual_ = relative_residual();
   converged_ = residual_ <= tolerance;
-  frames_.write();
-  series_->add_row(residual_);
-  while (!converged_ && sim_.step_index() < limit) {
+  record(true);
+  while (!converged_ && sim_.step_index() < limit && !stop_requested()) {
     sim_.relax_step();
     residual_ = relative_residual();
     converged_ = residual_ <= tolerance;
     const long it = sim_.step_index();
     const bool last = converged_ || it == limit;
-    if (it % series_every == 0 || last) series_->add_row(residual_);
-    if (it % frame_every == 0 || last) {
-      frames_.write();
-      series_->flush();
-    }
+    record(last);
     if (it % log_every == 0 && !last) log("iteration");
   }
+  if (!converged_ && sim_.step_index() < limit) {
+    record_interruption(progress);
+    return Ending::interrupted;
+  }
   log(converged_ ? "converged at iteration" : "NOT converged after iteration");
-  return converged_;
+  return converged_ ? Ending::completed : Ending::not_converged;
 }
 
 template <int D>
-int CaseRunner<D>::run(const std::string& resolved_yaml) {
-  frames_.prepare();  // bad input (output.fields, apertures): fails before writing anything
-  fs::create_directories(fs::path(out_) / "frames");
-  write_file_atomically((fs::path(out_) / "case.resolved.yaml").string(), resolved_yaml);
-  const OutputSpec& output = sim_.spec().output;
+Ending CaseRunner<D>::advance(Progress& progress) {
   const long total = sim_.total_steps();
-  // max(1, .): with time.steps 0 the loop never runs, but no interval may be 0.
-  const long frame_every = output.frame_every > 0 ? output.frame_every : std::max(1L, total);
-  long series_every = output.series_every > 0 ? output.series_every : frame_every;
-  if (output.series_every == 0 && output.frame_every == 0) series_every = std::max(1L, total / 200);
-  series_ = std::make_unique<SeriesOutput<D>>(sim_, (fs::path(out_) / "series.csv").string());
+  record(true);
+  while (sim_.step_index() < total && !stop_requested()) {
+    sim_.step();
+    record(sim_.step_index() == total);
+    progress.update(sim_.step_index(), sim_.time());
+  }
+  if (sim_.step_index() < total) {
+    record_interruption(progress);
+    return Ending::interrupted;
+  }
+  progress.finish(sim_.step_index(), sim_.time());
+  if (const auto* contact = sim_.contact())
+    fmt::print(stderr, "perifrac: contact: {} list rebuilds, at most {} pairs in contact, min distance "
+               "{:.4g} dx (contact distance {:.4g} dx)\n",
+               contact->rebuilds(), contact->max_pairs_seen(),
+               contact->min_distance_seen() / sim_.spec().spacing,
+               contact->parameters().distance / sim_.spec().spacing);
+  return Ending::completed;
+}
 
+template <int D>
+void CaseRunner<D>::print_setup() const {
+  const long total = sim_.total_steps();
   if (!sim_.is_static() && sim_.dt() > sim_.stable_dt())
     fmt::print(stderr, "perifrac: warning: dt = {:.4g} s exceeds the estimated stable step {:.4g} s\n",
                sim_.dt(), sim_.stable_dt());
@@ -122,45 +180,55 @@ int CaseRunner<D>::run(const std::string& resolved_yaml) {
   for (const auto& law : sim_.laws())
     if (law.critical_stretch > 0)
       fmt::print(stderr, "perifrac: material {}: critical stretch {}\n", law.name, fracture_description(law));
+}
+
+template <int D>
+int CaseRunner<D>::run(const std::string& resolved_yaml) {
+  frames_.prepare();  // bad input (output.fields, apertures): fails before writing anything
+  if (overwrite_) remove_run_files(out_, stem_);  // refuse_other_run has let it through
+  fs::create_directories(fs::path(out_) / "frames");
+  write_file_atomically((fs::path(out_) / "case.resolved.yaml").string(), resolved_yaml);
+  const OutputSpec& output = sim_.spec().output;
+  const long total = sim_.total_steps();
+  // max(1, .): with time.steps 0 the loop never runs, but no interval may be 0.
+  frame_every_ = output.frame_every > 0 ? output.frame_every : std::max(1L, total);
+  series_every_ = output.series_every > 0 ? output.series_every : frame_every_;
+  if (output.series_every == 0 && output.frame_every == 0) series_every_ = std::max(1L, total / 200);
+  series_ = std::make_unique<SeriesOutput<D>>(sim_, (fs::path(out_) / "series.csv").string());
+  print_setup();
   Progress progress(total, stderr, [this] { return run_status(sim_); });
+  Ending ending = Ending::completed;
   try {
     sim_.initialise();
-    if (sim_.is_static()) {
-      const bool converged = relax(series_every, frame_every, progress);
-      series_->flush();
-      write_summary(converged ? "completed" : "not_converged",
-                    converged ? "" : "residual above the tolerance at max_iterations",
-                    progress.elapsed_seconds());
-      return converged ? 0 : 4;
-    }
-    frames_.write();
-    series_->add_row(residual_);
-    while (sim_.step_index() < total) {
-      sim_.step();
-      const long step = sim_.step_index();
-      if (step % series_every == 0 || step == total) series_->add_row(residual_);
-      if (step % frame_every == 0 || step == total) {
-        frames_.write();
-        series_->flush();
-      }
-      progress.update(step, sim_.time());
-    }
+    ending = sim_.is_static() ? relax(progress) : advance(progress);
   } catch (const NumericalError& error) {
     fmt::print(stderr, "\nperifrac: error: {}\n", error.what());
     series_->flush();
     write_summary("failed", error.what(), progress.elapsed_seconds());
-    return 3;
+    return kExitNumerical;
+  } catch (const std::exception& error) {
+    // Any other failure (a write, memory) still leaves a summary saying so, if it can be
+    // written; the exit code stays that of the error (exit_codes.hpp).
+    try {
+      write_summary("failed", error.what(), progress.elapsed_seconds());
+    } catch (const std::exception&) {
+    }
+    throw;
   }
-  progress.finish(sim_.step_index(), sim_.time());
-  if (const auto* contact = sim_.contact())
-    fmt::print(stderr, "perifrac: contact: {} list rebuilds, at most {} pairs in contact, min distance "
-               "{:.4g} dx (contact distance {:.4g} dx)\n",
-               contact->rebuilds(), contact->max_pairs_seen(),
-               contact->min_distance_seen() / sim_.spec().spacing,
-               contact->parameters().distance / sim_.spec().spacing);
   series_->flush();
-  write_summary("completed", "", progress.elapsed_seconds());
-  return 0;
+  switch (ending) {
+    case Ending::completed:
+      write_summary("completed", "", progress.elapsed_seconds());
+      return kExitOk;
+    case Ending::not_converged:
+      write_summary("not_converged", "residual above the tolerance at max_iterations",
+                    progress.elapsed_seconds());
+      return kExitNotConverged;
+    case Ending::interrupted:
+      break;
+  }
+  write_summary("interrupted", stop_signal() == SIGINT ? "SIGINT" : "SIGTERM", progress.elapsed_seconds());
+  return kExitInterrupted;
 }
 
 std::string default_output_dir(const std::string& case_path) {
@@ -170,16 +238,18 @@ std::string default_output_dir(const std::string& case_path) {
 
 template <int D>
 int run_dimension(const CaseSpec& spec, const RunOptions& options) {
-  Simulation<D> sim(spec);
   const std::string out = options.output_dir.empty() ? default_output_dir(options.case_path)
                                                      : options.output_dir;
-  CaseRunner<D> runner(sim, out, fs::path(options.case_path).stem().string());
+  refuse_other_run(out, options.overwrite);  // before the set-up, which may take minutes
+  Simulation<D> sim(spec);
+  CaseRunner<D> runner(sim, out, fs::path(options.case_path).stem().string(), options.overwrite);
   return runner.run(resolved_case_yaml(spec));
 }
 
 }  // namespace
 
 int run_command(const RunOptions& options) {
+  install_stop_handlers();
   return with_error_handling(options, [&](const CaseSpec& spec) {
     return spec.dimension == 2 ? run_dimension<2>(spec, options) : run_dimension<3>(spec, options);
   });

@@ -10,7 +10,7 @@ namespace perifrac {
 
 // Where the run stands when the summary is written.
 struct RunSummaryState {
-  std::string status;   // completed, not_converged, failed
+  std::string status;   // completed, not_converged, interrupted, failed (docs/output.md)
   std::string message;  // empty: none
   double wall_seconds = 0;
   long frames = 0;
