@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -191,6 +192,57 @@ INSTANTIATE_TEST_SUITE_P(Cli, StopSignal, ::testing::Values(SIGTERM, SIGINT),
                          [](const ::testing::TestParamInfo<int>& param) {
                            return std::string(param.param == SIGINT ? "SIGINT" : "SIGTERM");
                          });
+
+// A static solve that never reaches its tolerance, pressed on its top face; an aperture.
+const char* kEndlessStatic = R"(dimension: 2
+discretization: {spacing: 0.1}
+materials:
+  rock: {density: 2500, youngs_modulus: 10e9, poisson_ratio: 0.2}
+bodies:
+  - {name: plate, material: rock, region: {box: {min: [0, 0], max: [1, 0.5]}}}
+symmetry_planes:
+  - {axis: x, position: 0}
+  - {axis: y, position: 0}
+boundary_conditions:
+  - name: top
+    pressure: {value: 1e6, face: [[0, 0.5], [1, 0.5]], normal: [0, -1]}
+apertures:
+  - {name: top, face: [[0, 0.5], [1, 0.5]], normal: [0, -1], samples: 4}
+time: {solver: static, tolerance: 1e-300, max_iterations: 100000000}
+output: {frame_every: 100, series_every: 7}
+)";
+
+// A killed static run used to leave the aperture file of iteration 0 (all zeros) looking
+// like a result; interrupted, it holds the last iteration and the summary says so.
+TEST(StopSignal, StaticSolveInterruptedAtAnIteration) {
+  TempDir dir;
+  write(dir / "static.yaml", kEndlessStatic);
+  const fs::path out = dir / "out";
+  const pid_t pid = start_perifrac({"run", (dir / "static.yaml").string(), "-o", out.string()}, dir);
+  ASSERT_GT(pid, 0);
+  const bool iterating = wait_for([&] { return fs::exists(out / "frames" / "static_000001.vtu"); }, 60);
+  ::kill(pid, iterating ? SIGTERM : SIGKILL);
+  int status = 0;
+  const bool ended = wait_for([&] { return ::waitpid(pid, &status, WNOHANG) == pid; }, 60);
+  if (!ended) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+  }
+  ASSERT_TRUE(iterating && ended) << slurp(dir / "stderr.txt");
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 5) << slurp(dir / "stderr.txt");
+  const nlohmann::json summary = read_json(out / "summary.json");
+  EXPECT_EQ(summary.value("status", ""), "interrupted");
+  EXPECT_EQ(summary.value("converged", true), false);
+  const long iterations = summary.value("iterations", -1L);
+  EXPECT_GE(iterations, 100);
+  // The aperture file holds that iteration (its step column), not iteration 0.
+  std::istringstream aperture(slurp(out / "aperture_top.csv"));
+  std::string header, row;
+  std::getline(aperture, header);
+  std::getline(aperture, row);
+  EXPECT_EQ(row.substr(0, row.find(',')), std::to_string(iterations)) << row;
+}
 
 TEST(OutputFolder, AnotherRunIsRefusedWithoutOverwrite) {
   TempDir dir;

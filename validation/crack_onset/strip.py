@@ -128,7 +128,11 @@ def run_steps(path: Path, perifrac: Path) -> int:
 def run_strip(case: dict, info: dict, out: Path, perifrac: Path, frames: int = 120) -> dict:
     """Runs the strip (or reuses a finished run of the same case in out) and evaluates it."""
     path = out / "strip.yaml"
-    if path.exists() and (out / "run" / "summary.json").exists():
+    summary = out / "run" / "summary.json"
+    # An interrupted (SIGTERM) or otherwise unfinished run is not reused: only the endings the
+    # caller accepts (exit 0 completed, exit 3 failed after the onset).
+    finished = summary.exists() and json.loads(summary.read_text()).get("status") in ("completed", "failed")
+    if path.exists() and finished:
         old = yaml.safe_load(path.read_text())
         old.pop("output", None)
         if old == {k: v for k, v in case.items() if k != "output"}:
