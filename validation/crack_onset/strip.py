@@ -128,7 +128,11 @@ def run_steps(path: Path, perifrac: Path) -> int:
 def run_strip(case: dict, info: dict, out: Path, perifrac: Path, frames: int = 120) -> dict:
     """Runs the strip (or reuses a finished run of the same case in out) and evaluates it."""
     path = out / "strip.yaml"
-    if path.exists() and (out / "run" / "summary.json").exists():
+    summary = out / "run" / "summary.json"
+    # An interrupted (SIGTERM) or otherwise unfinished run is not reused: only the endings the
+    # caller accepts (exit 0 completed, exit 3 failed after the onset).
+    finished = summary.exists() and json.loads(summary.read_text()).get("status") in ("completed", "failed")
+    if path.exists() and finished:
         old = yaml.safe_load(path.read_text())
         old.pop("output", None)
         if old == {k: v for k, v in case.items() if k != "output"}:
@@ -141,7 +145,7 @@ def run_strip(case: dict, info: dict, out: Path, perifrac: Path, frames: int = 1
     case["output"] = {"frame_every": max(1, steps // frames), "series_every": max(1, steps // 2000),
                       "fields": ["strain_energy_density", "volume", "displacement", "damage"]}
     path.write_text(yaml.safe_dump(case, sort_keys=False))
-    proc = subprocess.run([str(perifrac), "run", str(path), "-o", str(out / "run"), "--threads", "1"],
+    proc = subprocess.run([str(perifrac), "run", str(path), "-o", str(out / "run"), "--overwrite", "--threads", "1"],
                           capture_output=True, text=True)
     if proc.returncode not in (0, 3):
         raise RuntimeError(proc.stderr[-3000:])

@@ -65,6 +65,7 @@ class Simulation {
   std::size_t real_points() const { return points_.owned; }
   const PointStore<D>& points() const { return points_; }
   BondFamilies& bonds() { return bonds_; }
+  const BondFamilies& bonds() const { return bonds_; }
   // The bond shares cut by the precracks, as broken bonds (solid/bond_builder.hpp).
   const BondFamilies& precrack_cut() const { return precrack_cut_; }
   const std::vector<MaterialLaw>& laws() const { return laws_; }
