@@ -37,3 +37,32 @@ set_tests_properties(crack_onset_strip_calibrated PROPERTIES LABELS verification
 add_test(NAME layers_follow_architecture
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layers.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(layers_follow_architecture PROPERTIES LABELS unit)
+
+# tools/plot.py on a short fluid run (the KGD-like example, 200 steps): the frame and series
+# PNGs are written and are PNG files.
+add_test(NAME plot_writes_pngs
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/output/check_plot.py
+                 $<TARGET_FILE:perifrac> ${CMAKE_SOURCE_DIR}/examples/kgd_injection.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/plot_check time.steps=200 output.frame_every=100)
+set_tests_properties(plot_writes_pngs PROPERTIES LABELS output ENVIRONMENT OMP_NUM_THREADS=1)
+
+# Every example passes `perifrac check` and runs a few steps, so none goes stale
+# (examples/README.md). Dynamic cases: time.steps replaces their end_time; the static
+# Sneddon case: a loose tolerance so that it converges (exit 0) within a few hundred
+# iterations.
+set(PERIFRAC_EXAMPLES plate_tension correspondence_plate contact_blocks dam_break_2d
+    sneddon_crack kgd_injection)
+foreach(example ${PERIFRAC_EXAMPLES})
+  set(case ${CMAKE_SOURCE_DIR}/examples/${example}.yaml)
+  if(example STREQUAL "sneddon_crack")
+    set(short --set time.tolerance=1e-2 --set time.max_iterations=2000)
+  else()
+    set(short --set time.steps=20 --set output.frame_every=10)
+  endif()
+  add_test(NAME example_check_${example} COMMAND $<TARGET_FILE:perifrac> check ${case})
+  add_test(NAME example_run_${example}
+           COMMAND $<TARGET_FILE:perifrac> run ${case} ${short} --threads 1
+                   -o ${CMAKE_CURRENT_BINARY_DIR}/examples/${example})
+  set_tests_properties(example_check_${example} example_run_${example}
+                       PROPERTIES LABELS examples ENVIRONMENT OMP_NUM_THREADS=1)
+endforeach()
