@@ -208,7 +208,7 @@ def plot_series(series: dict[str, np.ndarray], stem: str, out: Path) -> Path | N
                              ("fluid_potential_energy", "fluid potential (not in total)")):
                 if c in series:
                     ax.plot(x, series[c], ":", label=label)
-            ax.set_ylabel("energy (J; 2D: J for the thickness)")
+            ax.set_ylabel("energy (J; 2D: for the case's thickness)")
             ax.set_title("energies")
             ax.legend(fontsize=8)
         panels.append(draw_energy)
@@ -217,6 +217,10 @@ def plot_series(series: dict[str, np.ndarray], stem: str, out: Path) -> Path | N
                                    np.any(series.get("broken_bonds", np.zeros(1)) > 0)):
         def draw_damage(ax):
             ax.plot(x, series["max_damage"], color="C0", label="max damage")
+            for i, c in enumerate(c for c in series if c.endswith("_damage") and c != "max_damage"):
+                ax.plot(x, series[c], ":", color=f"C{i + 4}", label=f"{c} (probe)")
+            if len(ax.get_lines()) > 1:
+                ax.legend(fontsize=8, loc="center right")
             ax.set_ylabel("max damage (0 … 1)", color="C0")
             ax.set_ylim(-0.02, 1.02)
             if "broken_bonds" in series:
@@ -248,7 +252,7 @@ def plot_series(series: dict[str, np.ndarray], stem: str, out: Path) -> Path | N
         panels.append(simple(fronts, "position (m)", "fluid front (fluid_front probes)"))
     reactions = columns_like(series, prefix="reaction_")
     if reactions:
-        panels.append(simple(reactions, "force (N; 2D: for the thickness)", "reaction forces"))
+        panels.append(simple(reactions, "force (N; 2D: for the case's thickness)", "reaction forces"))
     if static and np.all(series["residual"] > 0):
         panels.append(simple(["residual"], "relative residual", "static solver", log=True))
 
