@@ -1,8 +1,8 @@
 # A small KGD-like injection (from validation/kgd, paper §4.3, at half the block's size):
 # water pushed down a tube into a notch at the top of a 100 x 75 mm PMMA block confined by
 # 1 MPa in x. The fluid loads the solid through the coupling only (nothing on the crack
-# faces). Spacing 2 mm (about 1,900 solid points), 6 ms: the notch fills and the damage
-# grows about 25 mm below it. Run longer and this half-size block splits through by about
+# faces). Spacing 2 mm (about 1,900 solid points), 6 ms: the notch fills (about 12 MPa at
+# its mouth) and damage up to 0.4 reaches 16 mm below the top face, 6 mm below the notch. Run longer and this half-size block splits through by about
 # 9 ms (the confinement and the top's hold are the full-size case's, not scaled with it).
 # dt = 1e-6 s is above the estimate (`check` says so): CFL 0.75 of the c0 = 1500 fluid,
 # stable as in validation/kgd. The lattice calibration of s_c is on (the default;
