@@ -265,6 +265,8 @@ def plot_series(series: dict[str, np.ndarray], stem: str, out: Path) -> Path | N
     for ax, draw in zip(axes, panels):
         draw(ax)
         ax.ticklabel_format(axis="x", style="sci", scilimits=(-3, 4))
+        if ax.get_yscale() == "linear":
+            ax.ticklabel_format(axis="y", useOffset=False)  # no "1e-5 + 6.499e-2" offsets
         ax.set_xlabel(xlabel)
         ax.grid(alpha=0.3)
     for ax in axes[len(panels):]:
