@@ -61,7 +61,7 @@ foreach(example ${PERIFRAC_EXAMPLES})
   endif()
   add_test(NAME example_check_${example} COMMAND $<TARGET_FILE:perifrac> check ${case})
   add_test(NAME example_run_${example}
-           COMMAND $<TARGET_FILE:perifrac> run ${case} ${short} --threads 1
+           COMMAND $<TARGET_FILE:perifrac> run ${case} ${short} --threads 1 --overwrite
                    -o ${CMAKE_CURRENT_BINARY_DIR}/examples/${example})
   set_tests_properties(example_check_${example} example_run_${example}
                        PROPERTIES LABELS examples ENVIRONMENT OMP_NUM_THREADS=1)

@@ -16,7 +16,7 @@ def main():
     perifrac, case, work = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
     sets = sys.argv[4:]
     run_dir, png_dir = work / "run", work / "png"
-    cmd = [perifrac, "run", str(case), "-o", str(run_dir), "--threads", "1"]
+    cmd = [perifrac, "run", str(case), "-o", str(run_dir), "--threads", "1", "--overwrite"]
     for s in sets:
         cmd += ["--set", s]
     subprocess.run(cmd, check=True)
