@@ -34,7 +34,7 @@ class SeriesOutput {
     long min_neighbours = 3;     // fluid_front
     bool reversed = false;       // fluid_front along -axis
     Vec<D> direction = Vec<D>::Zero();  // damage_front
-    double threshold = 0.4;             // damage_front
+    double threshold = 0;               // damage_front (ProbeSpec's, always set)
   };
   // What a row's groups share, computed once a row.
   struct RowState {

@@ -65,7 +65,8 @@ void FluidInflow<D>::setup(const FluidSetup& setup, FluidPoints<D>& points,
     inlet.period = lattice_period<D>(setup, inlet.direction);
     if (inlet.period <= 0)
       fail("inflow velocity is not along a lattice direction (new rows could not continue the "
-           "fluid's lattice): give it along a lattice axis or diagonal");
+           "fluid's lattice): give it along a lattice vector of at most 8 spacings per "
+           "component, such as an axis or a diagonal");
     const int k = static_cast<int>(inlets_.size());
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     std::vector<Index> mine;
