@@ -53,7 +53,7 @@ void check_cells(double lattice_deg, double crack_deg, double y0, double area_to
   const double w = 1e-5;
   open(sim, w, n, y0);
   CrackCells<2> crack;
-  crack.build(sim.points(), sim.bonds(), sim.precrack_cut(), spec.spacing, spec.thickness);
+  crack.build(sim.points(), sim.bonds(), sim.precrack_cut(), spec.spacing);
   double area = 0;
   for (const auto& cell : crack.cells) {
     area += cell.area;
@@ -80,7 +80,7 @@ TEST(CrackCells, PressureLoadsEachFaceWithPTimesItsArea) {
   Simulation<2> sim(spec);
   open(sim, 1e-4, Vec<2>(0, 1));
   CrackCells<2> crack;
-  crack.build(sim.points(), sim.bonds(), sim.precrack_cut(), spec.spacing, spec.thickness);
+  crack.build(sim.points(), sim.bonds(), sim.precrack_cut(), spec.spacing);
   const double p = 3e6;
   std::vector<double> pressure(crack.cells.size(), p);
   const auto& pts = sim.points();
@@ -104,7 +104,7 @@ TEST(CrackCells, NetworkFillsToAUniformPressure) {
   const double w = 2e-4;
   open(sim, w, Vec<2>(0, 1));
   CrackCells<2> crack;
-  crack.build(sim.points(), sim.bonds(), sim.precrack_cut(), spec.spacing, spec.thickness);
+  crack.build(sim.points(), sim.bonds(), sim.precrack_cut(), spec.spacing);
   FluidMaterial water;
   water.mu = 1e-3;
   CrackFlow flow(water, crack.network(spec.spacing, spec.thickness, 0.0), 0.0);

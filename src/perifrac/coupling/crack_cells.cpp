@@ -10,8 +10,7 @@ namespace perifrac {
 
 template <int D>
 void CrackCells<D>::build(const PointStore<D>& points, const BondFamilies& bonds,
-                          const BondFamilies& precrack_cut, double spacing, double thickness) {
-  (void)thickness;
+                          const BondFamilies& precrack_cut, double spacing) {
   cells.clear();
   const CrackOpening<D> crack = measure_crack_opening(points, bonds, precrack_cut);
   const std::vector<Mat<D>>& F = crack.gradient;

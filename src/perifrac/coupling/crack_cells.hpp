@@ -30,9 +30,9 @@ struct CrackCells {
   std::vector<Cell> cells;
 
   // The cells of the current configuration (owned points only; a bond to a ghost is left
-  // out). `thickness` is the 2D out-of-plane thickness (1 in 3D).
+  // out). The areas carry the 2D thickness through the points' volumes.
   void build(const PointStore<D>& points, const BondFamilies& bonds, const BondFamilies& precrack_cut,
-             double spacing, double thickness);
+             double spacing);
   // The crack-flow network of these cells: opening w (clamped at min_opening: a closed cell
   // still joins its neighbours), area A, links within 1.5 dx of width b (2D: thickness;
   // 3D: dx) and the mean opening of their two cells.

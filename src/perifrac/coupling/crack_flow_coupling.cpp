@@ -10,7 +10,7 @@ namespace perifrac {
 template <int D>
 void CrackFlowCoupling<D>::evaluate(const PointStore<D>& points, const BondFamilies& bonds,
                                     const BondFamilies& precrack_cut) {
-  cells_.build(points, bonds, precrack_cut, options_.spacing, options_.thickness);
+  cells_.build(points, bonds, precrack_cut, options_.spacing);
   pressure_.assign(cells_.cells.size(), 0.0);
   if (cells_.cells.empty()) return;
   // Only an open crack conducts and holds fluid: a closed cell (w <= 0) joins nothing. A
