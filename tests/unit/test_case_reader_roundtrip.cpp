@@ -28,7 +28,8 @@ materials:
 regions:
   lid: {box: {min: [0, 0.9], max: [1, 1]}}
 bodies:
-  - {name: plate, material: rock, region: {box: {min: [0, 0], max: [1, 1]}}}
+  - {name: plate, material: rock, region: {box: {min: [0, 0], max: [1, 1]}}, spacing: 0.05,
+     horizon: 4, lattice_angle: 10, lattice_origin: [0.01, 0.02]}
   - {material: soft, region: {annulus: {center: [2, 0], inner_radius: 0.1, outer_radius: 0.2}},
      initial_velocity: [1, -1], initial_displacement_gradient: [[1e-3, 0], [2e-3, -1e-3]],
      initial_displacement_origin: [2, 0.5]}
@@ -56,6 +57,9 @@ apertures:
 fluids:
   - name: water
     region: {box: {min: [0, 0], max: [0.5, 0.5]}}
+    spacing: 0.04
+    lattice_angle: 5
+    lattice_origin: [0.01, 0]
     rho0: 998
     sound_speed: 30
     tait_exponent: 4
@@ -71,8 +75,9 @@ fluids:
     surface_density_floor: true
     density_diffusion: 0.1
     inflow: {region: {union: [{box: {min: [0, 0], max: [0.1, 0.5]}}]}, velocity: [0.5, 0]}
-  - {region: {box: {min: [1, 1], max: [2, 2]}}, rho0: 1000, sound_speed: 10}
-coupling: {wall_model: paper, slip: free_slip, mirror_walls: false}
+  - {region: {box: {min: [1, 1], max: [2, 2]}}, rho0: 1000, sound_speed: 10, spacing: 0.04,
+     lattice_angle: 5, lattice_origin: [0.01, 0]}
+coupling: {wall_model: paper, slip: free_slip, mirror_walls: false, wall_sampling: solid_points}
 contact: {distance: 0.8, stiffness: 20, self_contact: true, skin: 0.25}
 time: {steps: 1e4, dt: 1e-7, safety_factor: 0.6}
 output: {frame_every: 100, series_every: 10, fields: [damage, velocity], checkpoint_every: 500,
@@ -87,7 +92,7 @@ materials:
 bodies:
   - {name: block, material: glass, region: {box: {min: [0, 0, 0], max: [0.2, 0.1, 0.1]}},
      initial_velocity: [0, 0, -1]}
-  - {name: pipe, material: glass,
+  - {name: pipe, material: glass, spacing: 0.004,
      region: {tube: {center: [1, 0, 0], inner_radius: 0.02, outer_radius: 0.03, axis: [0, 1, 0],
                      length_min: -0.1, length_max: 0.1}}}
   - {material: glass, region: {cylinder: {center: [2, 0, 0], radius: 0.05, length_min: 0,

@@ -79,6 +79,13 @@ ContactParameters params(bool self_contact = false) {
   return c;
 }
 
+// Contact laws of stiffness k at the distance and horizon of params().
+std::vector<ContactLaw> laws(std::initializer_list<double> stiffness) {
+  std::vector<ContactLaw> out;
+  for (const double k : stiffness) out.push_back({k, params().distance, params().horizon});
+  return out;
+}
+
 template <int D>
 void zero_forces(PointStore<D>& p) {
   for (auto& f : p.internal_force) f.setZero();
@@ -92,7 +99,7 @@ TEST(Contact, TwoPointsZeroBeyondDistanceRepulsiveInside) {
     SCOPED_TRACE(r);
     PointStore<2> p = make_points<2>({Vec<2>(0, 0), Vec<2>(r, 0)}, {0, 1});
     const BondFamilies bonds = no_bonds(2);
-    ContactForces<2> contact(params(), {k}, owning(p, 2));
+    ContactForces<2> contact(params(), laws({k}), owning(p, 2));
     contact.add_forces(p, bonds);
     const ContactParameters c = params();
     if (r >= c.distance) {
@@ -121,7 +128,7 @@ TEST(Contact, ForceIsMinusTheGradientOfTheEnergy) {
   auto energy_at = [&](double x) {
     PointStore<2> p = make_points<2>({Vec<2>(0, 0), Vec<2>(x, 0)}, {0, 1});
     const BondFamilies bonds = no_bonds(2);
-    ContactForces<2> contact(params(), {k}, owning(p, 2));
+    ContactForces<2> contact(params(), laws({k}), owning(p, 2));
     contact.add_forces(p, bonds);
     return std::make_pair(contact.energy(p, bonds), p.internal_force[1][0] * kVolume);
   };
@@ -140,7 +147,7 @@ TEST(Contact, PairForcesExactlyAntisymmetricInAnyDirectionAndMaterial) {
     PointStore<3> p = make_points<3>({a, b}, {0, 1});
     p.material[1] = 1;  // different stiffness: k_ij is still symmetric
     const BondFamilies bonds = no_bonds(2);
-    ContactForces<3> contact(params(), {3.0, 11.0}, owning(p, 2));
+    ContactForces<3> contact(params(), laws({3.0, 11.0}), owning(p, 2));
     contact.add_forces(p, bonds);
     for (int d = 0; d < 3; ++d) EXPECT_EQ(p.internal_force[0][d], -p.internal_force[1][d]);
     EXPECT_LT(p.internal_force[0].dot(b - a), 0.0);  // repulsive
@@ -158,7 +165,7 @@ TEST(Contact, TotalForceOfACloudVanishes) {
   }
   PointStore<3> p = make_points<3>(at, body);
   const BondFamilies bonds = no_bonds(at.size());
-  ContactForces<3> contact(params(), {5.0}, owning(p, at.size()));
+  ContactForces<3> contact(params(), laws({5.0}), owning(p, at.size()));
   contact.add_forces(p, bonds);
   ASSERT_GT(contact.last().pairs, 10);
   Vec<3> total = Vec<3>::Zero();
@@ -170,6 +177,60 @@ TEST(Contact, TotalForceOfACloudVanishes) {
   EXPECT_LT(total.norm(), 1e-14 * scale);
 }
 
+// Two bodies at spacings 1 and 0.5 (issue 18): a pair takes the means of d, delta and k,
+// and a cloud of both keeps its momentum to round-off with unequal volumes.
+TEST(Contact, PairOfTwoSpacingsTakesTheMeansAndKeepsMomentum) {
+  const std::vector<ContactLaw> two = {{3.0, 0.9, 3.0}, {11.0, 0.45, 1.5}};
+  {
+    const double r = 0.6;  // inside d_ij = 0.675
+    PointStore<2> p = make_points<2>({Vec<2>(0, 0), Vec<2>(r, 0)}, {0, 1});
+    p.material[1] = 1;
+    p.volume[1] = kVolume / 4;
+    const BondFamilies bonds = no_bonds(2);
+    ContactForces<2> contact(params(), two, owning(p, 2));
+    EXPECT_EQ(contact.parameters().distance, 0.9);  // the list reaches the widest d
+    contact.add_forces(p, bonds);
+    const double d = 0.675, delta = 2.25, k = 7.0;
+    EXPECT_NEAR(p.internal_force[0][0], -k * (d - r) / delta * p.volume[1], 1e-14);
+    EXPECT_EQ(p.internal_force[0][0] * p.volume[0], -p.internal_force[1][0] * p.volume[1]);
+    const double u = 0.5 * k * p.volume[0] * p.volume[1] * (d - r) * (d - r) / delta;
+    EXPECT_NEAR(contact.energy(p, bonds), u, 1e-14 * u);
+  }
+  {  // 0.7 lies outside d_ij = 0.675 although within the coarse body's d = 0.9
+    PointStore<2> p = make_points<2>({Vec<2>(0, 0), Vec<2>(0.7, 0)}, {0, 1});
+    p.material[1] = 1;
+    const BondFamilies bonds = no_bonds(2);
+    ContactForces<2> contact(params(), two, owning(p, 2));
+    contact.add_forces(p, bonds);
+    EXPECT_EQ(p.internal_force[0], Vec<2>::Zero());
+  }
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 6.0);
+  std::vector<Vec<3>> at;
+  std::vector<int> body;
+  for (int i = 0; i < 600; ++i) {
+    at.emplace_back(u(rng), u(rng), u(rng));
+    body.push_back(i % 2);
+  }
+  PointStore<3> p = make_points<3>(at, body);
+  for (std::size_t i = 0; i < at.size(); ++i)
+    if (body[i] == 1) {
+      p.material[i] = 1;
+      p.volume[i] = kVolume / 8;
+    }
+  const BondFamilies bonds = no_bonds(at.size());
+  ContactForces<3> contact(params(), two, owning(p, at.size()));
+  contact.add_forces(p, bonds);
+  ASSERT_GT(contact.last().pairs, 10);
+  Vec<3> total = Vec<3>::Zero();
+  double scale = 0;
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    total += p.internal_force[i] * p.volume[i];
+    scale += p.internal_force[i].norm() * p.volume[i];
+  }
+  EXPECT_LT(total.norm(), 1e-9 * scale);
+}
+
 // ---- which pairs may touch ----
 
 TEST(Contact, SameBodyPairsOnlyWithSelfContactAndNeverWhileBonded) {
@@ -177,7 +238,7 @@ TEST(Contact, SameBodyPairsOnlyWithSelfContactAndNeverWhileBonded) {
   {  // one body, no self-contact: nothing
     PointStore<2> p = make_points<2>(at, {0, 0});
     const BondFamilies bonds = no_bonds(2);
-    ContactForces<2> contact(params(false), {1.0}, owning(p, 2));
+    ContactForces<2> contact(params(false), laws({1.0}), owning(p, 2));
     contact.add_forces(p, bonds);
     EXPECT_EQ(contact.list().pairs(), 0u);
     EXPECT_EQ(p.internal_force[0], Vec<2>::Zero());
@@ -185,7 +246,7 @@ TEST(Contact, SameBodyPairsOnlyWithSelfContactAndNeverWhileBonded) {
   {  // self-contact, bonded: a candidate, but the bond acts, not contact
     PointStore<2> p = make_points<2>(at, {0, 0});
     BondFamilies bonds = bonds_between(2, {{0, 1}});
-    ContactForces<2> contact(params(true), {1.0}, owning(p, 2));
+    ContactForces<2> contact(params(true), laws({1.0}), owning(p, 2));
     contact.add_forces(p, bonds);
     EXPECT_EQ(contact.list().pairs(), 1u);
     EXPECT_EQ(contact.list().bond()[0], 0);  // the half in point 0's family
@@ -204,7 +265,7 @@ TEST(Contact, SameBodyPairsOnlyWithSelfContactAndNeverWhileBonded) {
   {  // self-contact, never bonded (e.g. across a precrack): contact
     PointStore<2> p = make_points<2>(at, {0, 0});
     const BondFamilies bonds = no_bonds(2);
-    ContactForces<2> contact(params(true), {1.0}, owning(p, 2));
+    ContactForces<2> contact(params(true), laws({1.0}), owning(p, 2));
     contact.add_forces(p, bonds);
     EXPECT_EQ(contact.list().bond()[0], -1);
     EXPECT_LT(p.internal_force[0][0], 0.0);
@@ -212,7 +273,7 @@ TEST(Contact, SameBodyPairsOnlyWithSelfContactAndNeverWhileBonded) {
   {  // different bodies with self-contact on: contact (a bond cannot exist)
     PointStore<2> p = make_points<2>(at, {0, 1});
     const BondFamilies bonds = no_bonds(2);
-    ContactForces<2> contact(params(true), {1.0}, owning(p, 2));
+    ContactForces<2> contact(params(true), laws({1.0}), owning(p, 2));
     contact.add_forces(p, bonds);
     EXPECT_LT(p.internal_force[0][0], 0.0);
   }
@@ -224,7 +285,7 @@ TEST(Contact, RigidPointsPushButTwoRigidPointsDoNot) {
   p.flags[0] = kRigid;
   p.flags[2] = kRigid;
   const BondFamilies bonds = no_bonds(3);
-  ContactForces<2> contact(params(), {1.0}, owning(p, 3));
+  ContactForces<2> contact(params(), laws({1.0}), owning(p, 3));
   contact.add_forces(p, bonds);
   EXPECT_EQ(contact.list().pairs(), 2u);  // 0-1 and 1-2; not the rigid pair 0-2
   EXPECT_GT(p.internal_force[1][0], 0.0);
@@ -238,7 +299,7 @@ TEST(Contact, FictitiousAndMirrorPointsTakeNoPart) {
   PointStore<2> p = make_points<2>(at, {0, 1, 1});
   p.flags[1] = kFictitious;  // flagged
   const BondFamilies bonds = no_bonds(3);
-  ContactForces<2> contact(params(), {1.0}, owning(p, 2));  // point 2 is beyond real_count
+  ContactForces<2> contact(params(), laws({1.0}), owning(p, 2));  // point 2 is beyond real_count
   contact.add_forces(p, bonds);
   EXPECT_EQ(contact.list().members().size(), 1u);
   EXPECT_EQ(contact.list().pairs(), 0u);
@@ -317,7 +378,7 @@ TEST(Contact, VerletListMatchesBruteForceSelfContact) { check_verlet_against_bru
 TEST(Contact, RebuildsOnlyWhenAPointMovedMoreThanHalfTheSkin) {
   PointStore<2> p = make_points<2>({Vec<2>(0, 0), Vec<2>(1.5, 0)}, {0, 1});
   const BondFamilies bonds = no_bonds(2);
-  ContactForces<2> contact(params(), {1.0}, owning(p, 2));
+  ContactForces<2> contact(params(), laws({1.0}), owning(p, 2));
   contact.add_forces(p, bonds);
   EXPECT_EQ(contact.rebuilds(), 1);
   EXPECT_EQ(contact.list().pairs(), 0u);  // 1.5 > d + skin = 1.4
@@ -339,7 +400,7 @@ TEST(Contact, RebuildsOnlyWhenAPointMovedMoreThanHalfTheSkin) {
 TEST(Contact, StiffnessBoundOnMovingPointsOnly) {
   PointStore<3> p = make_points<3>({Vec<3>(0, 0, 0), Vec<3>(5, 0, 0)}, {0, 1});
   p.flags[1] = kRigid;
-  ContactForces<3> contact(params(), {4.0}, owning(p, 2));
+  ContactForces<3> contact(params(), laws({4.0}), owning(p, 2));
   std::vector<double> s(2, 1.0);
   contact.add_stiffness(p, s);
   EXPECT_DOUBLE_EQ(s[0], 1.0 + 8 * 4.0 / 3.0 * kVolume);

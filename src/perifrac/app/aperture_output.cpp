@@ -13,7 +13,8 @@ namespace {
 
 template <int D>
 std::vector<std::pair<double, Index>> layer_by_s(const PointStore<D>& points, std::size_t count,
-                                                 const FaceSegment& face, double depth) {
+                                                 const FaceSegment& face,
+                                                 const std::vector<double>& depth) {
   std::vector<std::pair<double, Index>> out;
   for (Index i : face_layer<D>(points, count, face, depth)) {
     double s = 0, d = 0;
@@ -30,10 +31,10 @@ template <int D>
 ApertureOutput<D>::ApertureOutput(const CaseSpec& spec, const ApertureSpec& aperture,
                                   const PointStore<D>& points)
     : spec_(aperture), face_{aperture.a, aperture.b, aperture.normal} {
-  plus_ = layer_by_s<D>(points, points.owned, face_, spec.spacing);
+  plus_ = layer_by_s<D>(points, points.owned, face_, spec.body_spacings());
   if (!aperture.symmetric) {
     const FaceSegment other{aperture.a, aperture.b, -aperture.normal};
-    minus_ = layer_by_s<D>(points, points.owned, other, spec.spacing);
+    minus_ = layer_by_s<D>(points, points.owned, other, spec.body_spacings());
   }
   if (plus_.size() < 2 || (!aperture.symmetric && minus_.size() < 2))
     throw InputError(spec.file, aperture.source.line, aperture.source.column, aperture.source.key,

@@ -25,14 +25,21 @@ int check_dimension(const CaseSpec& spec) {
              D == 2 ? fmt::format(", plane strain, thickness {} m", spec.thickness) : "");
   fmt::print("spacing {:.6g} m, horizon {:.6g} m ({} x spacing)\n", spec.spacing, spec.horizon(),
              spec.horizon_factor);
+  // Each body and the fluid at its own lattice (issue 18).
   for (const auto& body : sim.body_summaries())
-    fmt::print("body {:<16} {:>10} points {:>12} bonds\n", body.name, body.points, body.bonds);
+    fmt::print("body {:<16} {:>10} points {:>12} bonds   spacing {:.6g} m, horizon {:.6g} m\n",
+               body.name, body.points, body.bonds, body.spacing, body.horizon);
   fmt::print("total            {:>10} points {:>12} bonds\n", sim.real_points(), sim.bond_pairs());
-  if (const auto* fluid = sim.fluid())
+  if (const auto* fluid = sim.fluid()) {
+    for (std::size_t f = 0; f < spec.fluids.size(); ++f)
+      fmt::print("fluid {:<15} {:>10} points                spacing {:.6g} m, horizon {:.6g} m\n",
+                 spec.fluids[f].name, fluid->points_of(static_cast<int>(f)), fluid->spacing(),
+                 fluid->influence().horizon);
     fmt::print("fluid points     {:>10} ({} fluids, wall model {}), fluid dt {:.6g} s\n",
                fluid->points().size(), spec.fluids.size(),
                spec.coupling.wall_model == CouplingSpec::WallModel::adami ? "adami" : "paper",
                fluid->time_step());
+  }
   if (sim.points().size() > sim.real_points())
     fmt::print("mirror images    {:>10} points (symmetry planes)\n", sim.points().size() - sim.real_points());
   for (const auto& law : sim.laws())

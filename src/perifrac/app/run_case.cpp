@@ -246,10 +246,10 @@ Ending CaseRunner<D>::advance(Progress& progress) {
   if (checkpoints_enabled()) checkpoint(progress);  // a later end_time may continue from it
   if (const auto* contact = sim_.contact())
     fmt::print(stderr, "perifrac: contact: {} list rebuilds, at most {} pairs in contact, min distance "
-               "{:.4g} dx (contact distance {:.4g} dx)\n",
+               "{:.4g} dx (contact distance {:.4g} dx; dx the finest body spacing)\n",
                contact->rebuilds(), contact->max_pairs_seen(),
-               contact->min_distance_seen() / sim_.spec().spacing,
-               contact->parameters().distance / sim_.spec().spacing);
+               contact->min_distance_seen() / sim_.spec().min_body_spacing(),
+               contact->parameters().distance / sim_.spec().min_body_spacing());
   return Ending::completed;
 }
 

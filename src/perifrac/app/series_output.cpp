@@ -148,7 +148,7 @@ void SeriesOutput<D>::declare_columns() {
 template <int D>
 void SeriesOutput<D>::declare_probe(const ProbeSpec& spec) {
   const Simulation<D>& sim = sim_;
-  const double delta = sim.spec().horizon();
+  const double delta = sim.spec().fluid_horizon();  // the fluid probes' kernel reach
   ProbeColumns probe;
   probe.field = spec.field;
   if (spec.field == "pressure" || spec.field == "fluid_front") {

@@ -8,10 +8,12 @@
 #include <fmt/format.h>
 #include <memory>
 #include <numbers>
+#include <optional>
 
 #include "perifrac/app/step_count.hpp"
 #include "perifrac/core/error.hpp"
 #include "perifrac/geometry/lattice.hpp"
+#include "perifrac/solid/body_lattice.hpp"
 #include "perifrac/solid/bond_builder.hpp"
 #include "perifrac/neighbors/cell_grid.hpp"
 #include "perifrac/solid/crack_opening.hpp"
@@ -19,27 +21,41 @@
 
 namespace perifrac {
 
+namespace {
+
+// The crack flow's cells are one lattice's (their areas and reach are in spacings): the
+// spacing of the bodies that can break.
+double crack_flow_spacing(const CaseSpec& spec) {
+  std::optional<double> found;
+  for (std::size_t b = 0; b < spec.bodies.size(); ++b) {
+    const BodySpec& body = spec.bodies[b];
+    if (body.rigid || spec.materials.at(body.material).fracture.kind == FractureSpec::Kind::none)
+      continue;
+    if (found && *found != spec.body_spacing(b))
+      throw InputError(spec.file, body.source.line, body.source.column, body.source.key + ".spacing",
+                       fmt::format("coupling.crack_flow needs every body that can break at one "
+                                   "spacing: body '{}' has {:.6g} m, another {:.6g} m",
+                                   body.name, spec.body_spacing(b), *found));
+    found = spec.body_spacing(b);
+  }
+  return found.value_or(spec.spacing);
+}
+
+}  // namespace
+
 template <int D>
 Simulation<D>::Simulation(const CaseSpec& spec) : spec_(spec), solid_(laws_, D) {
-  std::map<std::string, int> material_index;
-  for (const auto& [name, material] : spec_.materials) {
-    material_index[name] = static_cast<int>(laws_.size());
-    laws_.push_back(make_material_law(material, D, spec_.horizon(), spec_.thickness,
-                                     spec_.horizon_factor, spec_.lattice_angle_deg));
-  }
+  lattice_plan_ = plan_lattices(spec_);
+  laws_ = std::move(lattice_plan_.laws);  // solid_ holds laws_; the plan keeps the rest
+  lattice_plan_.laws.clear();
   build_points();
   boundaries_.resolve(spec_, body_names_, points_);
   points_.owned = points_.size();  // the mirror images appended next are ghosts
-  const double reach =
-      spec_.horizon() + (spec_.partial_volumes ? 0.5 * spec_.spacing * std::sqrt(double(D)) : 0.0);
-  mirrors_.build(spec_, points_, reach);
+  const LatticePlan& lattices = lattice_plan();
+  mirrors_.build(spec_, points_, lattices.widest_reach(D, spec_.partial_volumes));
   sync_ = std::make_unique<MirrorSync<D>>(mirrors_);
-  BondBuildOptions options;
-  options.horizon = spec_.horizon();
-  options.spacing = spec_.spacing;
-  options.lattice_angle_rad = spec_.lattice_angle_deg * std::numbers::pi / 180.0;
-  options.partial_volumes = spec_.partial_volumes;
-  bonds_ = build_bonds<D>(points_, laws_, spec_.precracks, options, &precrack_cut_);
+  bonds_ = build_bonds<D>(points_, laws_, spec_.precracks, lattices.bond_options(spec_.partial_volumes),
+                          &precrack_cut_);
   solid_.set_mirrors(mirrors_.roots(), mirrors_.reflection_signs());
   for (const auto& [image, root] : mirrors_.roots())
     points_.weighted_volume[image] = points_.weighted_volume[root];
@@ -52,15 +68,18 @@ Simulation<D>::Simulation(const CaseSpec& spec) : spec_(spec), solid_(laws_, D) 
 
   if (spec_.contact.enabled) {  // before the stable step, which includes its stiffness
     ContactParameters contact;
-    contact.distance = spec_.contact.distance_factor * spec_.spacing;
-    contact.skin = spec_.contact.skin_factor * spec_.spacing;
-    contact.horizon = spec_.horizon();
+    contact.skin = spec_.contact.skin_factor * spec_.min_body_spacing();
     contact.self_contact = spec_.contact.self_contact;
-    std::vector<double> stiffness;
-    for (const MaterialLaw& law : laws_)
-      stiffness.push_back(spec_.contact.stiffness *
-                          contact_micromodulus(law, D, spec_.horizon(), spec_.thickness));
-    contact_ = std::make_unique<ContactForces<D>>(contact, std::move(stiffness), points_);
+    // Each law at its body's lattice: d and delta scale with that body's spacing.
+    std::vector<ContactLaw> contact_laws(laws_.size());
+    for (const BodyLattice& lattice : lattice_plan_.bodies) {
+      ContactLaw& law = contact_laws[lattice.law];
+      law.distance = spec_.contact.distance_factor * lattice.spacing;
+      law.horizon = lattice.horizon;
+      law.stiffness = spec_.contact.stiffness *
+                      contact_micromodulus(laws_[lattice.law], D, lattice.horizon, spec_.thickness);
+    }
+    contact_ = std::make_unique<ContactForces<D>>(contact, std::move(contact_laws), points_);
   }
   stable_dt_ = estimate_stable_dt();
   double auto_dt = spec_.time.safety_factor * stable_dt_;
@@ -78,7 +97,7 @@ Simulation<D>::Simulation(const CaseSpec& spec) : spec_(spec), solid_(laws_, D) 
     crack_options.inlet = spec_.coupling.crack_inlet;
     crack_options.inlet_pressure = spec_.coupling.crack_inlet_pressure;
     crack_options.injection_rate = spec_.coupling.crack_injection_rate;
-    crack_options.spacing = spec_.spacing;
+    crack_options.spacing = crack_flow_spacing(spec_);
     crack_options.thickness = D == 2 ? spec_.thickness : 1.0;
     crack_flow_ = std::make_unique<CrackFlowCoupling<D>>(crack_options);
   }
@@ -106,6 +125,11 @@ void Simulation<D>::build_fluid() {
   options.walls_at_rest = spec_.time.solver == SolverKind::static_relaxation;
   walls_ = std::make_unique<WallCoupling<D>>(*fluid_, options);
   walls_->set_mirror_roots(mirrors_.roots());
+  const LatticeFrame fluid_frame{spec_.fluid_spacing(), spec_.fluid_lattice_angle(),
+                                 spec_.fluid_lattice_origin()};
+  walls_->set_walls(sample_walls<D>(
+      points_, lattice_plan_.bodies, fluid_frame, spec_.thickness,
+      spec_.coupling.wall_sampling == CouplingSpec::WallSampling::fluid_lattice));
   held_ = std::make_unique<HeldFluidFollower<D>>(*fluid_);
   for (const BodySpec& body : spec_.bodies)
     if (body.rigid) rigid_regions_.push_back(body.region);
@@ -121,23 +145,16 @@ FluidReport Simulation<D>::fluid_report() const {
 
 template <int D>
 void Simulation<D>::build_points() {
-  LatticeSpec lattice;
-  lattice.dimension = D;
-  lattice.spacing = spec_.spacing;
-  lattice.angle_rad = spec_.lattice_angle_deg * std::numbers::pi / 180.0;
-  lattice.origin = spec_.lattice_origin;
-  const double cell_volume =
-      D == 3 ? std::pow(spec_.spacing, 3) : spec_.spacing * spec_.spacing * spec_.thickness;
-
-  std::map<std::string, int> material_index;
-  {
-    int k = 0;
-    for (const auto& entry : spec_.materials) material_index[entry.first] = k++;
-  }
   std::vector<Vec3> nodes;
   std::vector<int> node_body;
   for (std::size_t b = 0; b < spec_.bodies.size(); ++b) {
     const BodySpec& body = spec_.bodies[b];
+    const BodyLattice& own = lattice_plan_.bodies[b];
+    LatticeSpec lattice;
+    lattice.dimension = D;
+    lattice.spacing = own.spacing;
+    lattice.angle_rad = own.angle_deg * std::numbers::pi / 180.0;
+    lattice.origin = own.origin;
     std::vector<Vec3> filled;
     try {
       filled = fill_region(*body.region, lattice);
@@ -151,17 +168,18 @@ void Simulation<D>::build_points() {
     nodes.insert(nodes.end(), filled.begin(), filled.end());
     node_body.insert(node_body.end(), filled.size(), static_cast<int>(b));
     body_names_.push_back(body.name);
-    body_summaries_.push_back({body.name, static_cast<long>(filled.size()), 0});
+    body_summaries_.push_back({body.name, static_cast<long>(filled.size()), 0, own.spacing, own.horizon});
   }
 
   const std::size_t n = nodes.size();
   points_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const BodySpec& body = spec_.bodies[node_body[i]];
-    const int material = material_index.at(body.material);
+    const BodyLattice& own = lattice_plan_.bodies[node_body[i]];
+    const int law = own.law;
     points_.global_id[i] = static_cast<std::int64_t>(i);
     points_.body[i] = node_body[i];
-    points_.material[i] = material;
+    points_.material[i] = law;
     points_.flags[i] = body.rigid ? kRigid : 0;
     points_.reference[i] = from3<D>(nodes[i]);
     points_.position[i] = points_.reference[i];
@@ -170,11 +188,11 @@ void Simulation<D>::build_points() {
       points_.position[i] += h * (points_.reference[i] - from3<D>(body.initial_displacement_origin));
     }
     points_.velocity[i] = body.rigid ? Vec<D>::Zero() : from3<D>(body.initial_velocity);
-    points_.volume[i] = cell_volume;
-    points_.density[i] = laws_[material].density;
+    points_.volume[i] = own.cell_volume;
+    points_.density[i] = laws_[law].density;
   }
   // Sort by cell so that families are close in memory.
-  CellGrid<D> grid(points_.reference, spec_.horizon());
+  CellGrid<D> grid(points_.reference, spec_.max_body_horizon());
   points_.permute(grid.sorted_order());
 }
 
@@ -218,13 +236,14 @@ void Simulation<D>::check_state() const {
   // A point that is not finite, or that moved more than a spacing in one step,
   // means the explicit scheme has gone unstable.
   const long n = static_cast<long>(points_.size());
-  const double limit = spec_.spacing / dt_;
+  const std::vector<double> spacing = lattice_plan().spacings();
   long bad = -1;
   int cause = 0;
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     const double speed2 = points_.velocity[i].squaredNorm();
     const bool nan = !std::isfinite(speed2) || !std::isfinite(points_.position[i].squaredNorm());
+    const double limit = spacing[points_.body[i]] / dt_;
     if (nan || speed2 > limit * limit) {
 #pragma omp critical
       if (bad < 0 || i < bad) {
@@ -322,7 +341,8 @@ FieldRegistry Simulation<D>::output_fields() const {
                 [energy](long i, double* out) { out[0] = (*energy)[i]; }});
   registry.add({"volume", 1, [&p](long i, double* out) { out[0] = p.volume[i]; }});
   registry.add({"density", 1, [&p](long i, double* out) { out[0] = p.density[i]; }});
-  registry.add({"material", 1, [&p](long i, double* out) { out[0] = p.material[i]; }, true});
+  registry.add({"material", 1,
+                [&p, this](long i, double* out) { out[0] = lattice_plan_.law_material[p.material[i]]; }, true});
   registry.add({"body", 1, [&p](long i, double* out) { out[0] = p.body[i]; }, true});
   registry.add({"id", 1, [&p](long i, double* out) { out[0] = static_cast<double>(p.global_id[i]); },
                 true});

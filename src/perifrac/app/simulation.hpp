@@ -21,6 +21,7 @@
 #include "perifrac/model/field_registry.hpp"
 #include "perifrac/model/point_store.hpp"
 #include "perifrac/neighbors/bond_family.hpp"
+#include "perifrac/solid/body_lattice.hpp"
 #include "perifrac/solid/material_law.hpp"
 #include "perifrac/solid/solid_forces.hpp"
 #include "perifrac/sync/ghost_sync.hpp"
@@ -31,6 +32,8 @@ struct BodySummary {
   std::string name;
   long points = 0;
   long bonds = 0;  // bond pairs (each counted once)
+  double spacing = 0;
+  double horizon = 0;
 };
 
 struct EnergyReport {
@@ -72,6 +75,8 @@ class Simulation {
   // The bond shares cut by the precracks, as broken bonds (solid/bond_builder.hpp).
   const BondFamilies& precrack_cut() const { return precrack_cut_; }
   const std::vector<MaterialLaw>& laws() const { return laws_; }
+  // Each body's lattice and law (its `laws` member is empty: the laws are laws()).
+  const LatticePlan& lattice_plan() const { return lattice_plan_; }
   const std::vector<BodySummary>& body_summaries() const { return body_summaries_; }
   const BoundarySet<D>& boundaries() const { return boundaries_; }
 
@@ -123,6 +128,7 @@ class Simulation {
 
   CaseSpec spec_;
   std::vector<MaterialLaw> laws_;
+  LatticePlan lattice_plan_;
   std::vector<double> density_of_material_;
   PointStore<D> points_;
   BondFamilies bonds_;

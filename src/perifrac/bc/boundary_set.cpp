@@ -16,7 +16,7 @@ template <int D>
 void resolve_pressure(const CaseSpec& spec, const BoundarySpec& bc, int body_filter,
                       const PointStore<D>& points, ResolvedBoundary<D>& resolved) {
   const FaceSegment face{bc.face_a, bc.face_b, bc.face_normal};
-  resolved.points = face_layer<D>(points, points.size(), face, spec.spacing, body_filter);
+  resolved.points = face_layer<D>(points, points.size(), face, spec.body_spacings(), body_filter);
   if (resolved.points.empty())
     throw InputError(spec.file, bc.source.line, bc.source.column, bc.source.key + ".pressure",
                      "the pressure face '" + bc.name + "' has no point within one spacing on "
@@ -34,7 +34,7 @@ template <int D>
 void BoundarySet<D>::resolve(const CaseSpec& spec, const std::vector<std::string>& body_names,
                              PointStore<D>& points) {
   boundaries_.clear();
-  const double tolerance = 1e-9 * spec.spacing;
+  const double tolerance = 1e-9 * spec.min_body_spacing();
   for (const BoundarySpec& bc : spec.boundaries) {
     ResolvedBoundary<D> resolved;
     resolved.name = bc.name;

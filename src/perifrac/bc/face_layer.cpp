@@ -13,13 +13,15 @@ void face_coordinates(const FaceSegment& face, const Vec<D>& x, double& s, doubl
 
 template <int D>
 std::vector<Index> face_layer(const PointStore<D>& points, std::size_t count,
-                              const FaceSegment& face, double depth, int body) {
+                              const FaceSegment& face, const std::vector<double>& depth_by_body,
+                              int body) {
   const double length = (face.b - face.a).norm();
-  const double tolerance = 1e-9 * depth;
   std::vector<Index> out;
   for (std::size_t i = 0; i < count; ++i) {
     if (points.flags[i] & (kRigid | kFictitious)) continue;
     if (body >= 0 && points.body[i] != body) continue;
+    const double depth = depth_by_body[points.body[i]];
+    const double tolerance = 1e-9 * depth;
     double s = 0, d = 0;
     face_coordinates<D>(face, points.reference[i], s, d);
     if (s < -tolerance || s > length + tolerance) continue;
@@ -29,9 +31,9 @@ std::vector<Index> face_layer(const PointStore<D>& points, std::size_t count,
 }
 
 template std::vector<Index> face_layer<2>(const PointStore<2>&, std::size_t, const FaceSegment&,
-                                          double, int);
+                                          const std::vector<double>&, int);
 template std::vector<Index> face_layer<3>(const PointStore<3>&, std::size_t, const FaceSegment&,
-                                          double, int);
+                                          const std::vector<double>&, int);
 template void face_coordinates<2>(const FaceSegment&, const Vec<2>&, double&, double&);
 template void face_coordinates<3>(const FaceSegment&, const Vec<3>&, double&, double&);
 

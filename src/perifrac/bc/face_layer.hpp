@@ -14,11 +14,13 @@ struct FaceSegment {
 
 // Indices (below `count`, non-rigid, of `body` unless it is negative) of the points whose
 // reference position projects onto the segment (0 <= s <= |b - a|, within a round-off
-// tolerance) and lies on the side of `normal` at a distance d with 0 < d <= depth.
-// With depth = the spacing this is one lattice layer on a face along the lattice axes.
+// tolerance) and lies on the side of `normal` at a distance d with 0 < d <= depth, the
+// depth of the point's body. With depth = the body's spacing this is one lattice layer on
+// a face along the lattice axes.
 template <int D>
 std::vector<Index> face_layer(const PointStore<D>& points, std::size_t count,
-                              const FaceSegment& face, double depth, int body = -1);
+                              const FaceSegment& face, const std::vector<double>& depth_by_body,
+                              int body = -1);
 
 // Position along the face (s, from a) and distance from it (d, along the normal) of x.
 template <int D>

@@ -6,7 +6,7 @@ namespace perifrac {
 
 template <int D>
 long MirrorLayers<D>::build(const CaseSpec& spec, PointStore<D>& points, double reach) {
-  const double tolerance = 1e-9 * spec.spacing;
+  const double tolerance = 1e-9 * spec.min_body_spacing();
   real_count_ = points.size();
   images_.clear();
   long added = 0;

@@ -157,12 +157,26 @@ std::vector<Index> contact_members(const PointStore<D>& points) {
 
 }  // namespace
 
+namespace {
+
+ContactParameters widest(ContactParameters params, const std::vector<ContactLaw>& laws) {
+  params.distance = 0;
+  params.horizon = 0;
+  for (const ContactLaw& law : laws) {
+    params.distance = std::max(params.distance, law.distance);
+    params.horizon = std::max(params.horizon, law.horizon);
+  }
+  return params;
+}
+
+}  // namespace
+
 template <int D>
-ContactForces<D>::ContactForces(const ContactParameters& params, std::vector<double> material_stiffness,
+ContactForces<D>::ContactForces(ContactParameters params, std::vector<ContactLaw> laws,
                                 const PointStore<D>& points)
-    : params_(params), stiffness_(std::move(material_stiffness)),
-      list_(params, contact_members(points)), min_seen_(params.distance) {
-  last_.min_distance = params.distance;
+    : params_(widest(params, laws)), laws_(std::move(laws)),
+      list_(params_, contact_members(points)), min_seen_(params_.distance) {
+  last_.min_distance = params_.distance;
 }
 
 template <int D>
@@ -177,28 +191,30 @@ void ContactForces<D>::add_forces(PointStore<D>& points, const BondFamilies& bon
   const Vec<D>* y = points.position.data();
   const double* V = points.volume.data();
   const std::int32_t* material = points.material.data();
-  const double* k = stiffness_.data();
-  const double d = params_.distance, d2 = d * d, delta = params_.horizon;
+  const ContactLaw* law = laws_.data();
   Vec<D>* force = points.internal_force.data();
-  double min2 = d2;
+  double min2 = params_.distance * params_.distance;  // the smallest r^2 of a touching pair
   long pairs = 0;
 #pragma omp parallel for schedule(static) reduction(min : min2) reduction(+ : pairs)
   for (long m = 0; m < n; ++m) {
     const Index i = member[m];
     const Vec<D> yi = y[i];
-    const double ki = k[material[i]];
+    const ContactLaw& li = law[material[i]];
     Vec<D> f = Vec<D>::Zero();
     for (std::int64_t c = offset[m]; c < offset[m + 1]; ++c) {
       const Index j = partner[c];
+      const ContactLaw& lj = law[material[j]];
+      const double d = 0.5 * (li.distance + lj.distance);
       const Vec<D> Y = y[j] - yi;
       const double r2 = Y.squaredNorm();
-      if (r2 >= d2) continue;
+      if (r2 >= d * d) continue;
       if (bond[c] >= 0 && intact[bond[c]]) continue;  // still bonded: the bond acts, not contact
       min2 = std::min(min2, r2);
       pairs += (j > i);
       if (r2 == 0) continue;  // coincident points: no direction to push along
       const double r = std::sqrt(r2);
-      const double s = contact_pair_scalar(ki + k[material[j]], d, delta, r) * 0.5;
+      const double s =
+          contact_pair_scalar(li.stiffness + lj.stiffness, d, 0.5 * (li.horizon + lj.horizon), r) * 0.5;
       f -= (s * V[j]) * Y;
     }
     force[i] += f;
@@ -216,20 +232,23 @@ double ContactForces<D>::energy(const PointStore<D>& points, const BondFamilies&
   const std::int64_t* offset = list_.offset().data();
   const Index* partner = list_.partner().data();
   const std::int64_t* bond = list_.bond().data();
-  const double d = params_.distance, d2 = d * d, delta = params_.horizon;
   double total = 0;
 #pragma omp parallel for schedule(static) reduction(+ : total)
   for (long m = 0; m < n; ++m) {
     const Index i = member[m];
+    const ContactLaw& li = laws_[points.material[i]];
     for (std::int64_t c = offset[m]; c < offset[m + 1]; ++c) {
       const Index j = partner[c];
       if (j < i) continue;  // each pair once
+      const ContactLaw& lj = laws_[points.material[j]];
+      const double d = 0.5 * (li.distance + lj.distance);
       const double r2 = (points.position[j] - points.position[i]).squaredNorm();
-      if (r2 >= d2) continue;
+      if (r2 >= d * d) continue;
       if (bond[c] >= 0 && bonds.intact[bond[c]]) continue;
       const double gap = d - std::sqrt(r2);
-      const double k_ij = 0.5 * (stiffness_[points.material[i]] + stiffness_[points.material[j]]);
-      total += 0.5 * k_ij * points.volume[i] * points.volume[j] * gap * gap / delta;
+      const double k_ij = 0.5 * (li.stiffness + lj.stiffness);
+      total += 0.5 * k_ij * points.volume[i] * points.volume[j] * gap * gap /
+               (0.5 * (li.horizon + lj.horizon));
     }
   }
   return total;
@@ -237,13 +256,23 @@ double ContactForces<D>::energy(const PointStore<D>& points, const BondFamilies&
 
 template <int D>
 void ContactForces<D>::add_stiffness(const PointStore<D>& points, std::vector<double>& stiffness) const {
-  double k_max = 0;
-  for (const double k : stiffness_) k_max = std::max(k_max, k);
+  // The largest point volume of each law among the members.
+  std::vector<double> volume(laws_.size(), 0.0);
+  for (const Index i : list_.members())
+    volume[points.material[i]] = std::max(volume[points.material[i]], points.volume[i]);
   const double partners = static_cast<double>(1 << D);
   for (const Index i : list_.members()) {
     if (points.flags[i] & kRigid) continue;
-    const double k_ij = 0.5 * (stiffness_[points.material[i]] + k_max);
-    stiffness[i] += partners * k_ij / params_.horizon * points.volume[i];
+    const ContactLaw& li = laws_[points.material[i]];
+    double bound = 0;
+    for (std::size_t l = 0; l < laws_.size(); ++l) {
+      if (volume[l] <= 0) continue;  // no member of this law
+      const ContactLaw& lj = laws_[l];
+      const double k_ij = 0.5 * (li.stiffness + lj.stiffness);
+      bound = std::max(bound, k_ij / (0.5 * (li.horizon + lj.horizon)) *
+                                  std::max(points.volume[i], volume[l]));
+    }
+    stiffness[i] += partners * bound;
   }
 }
 

@@ -30,10 +30,19 @@
 namespace perifrac {
 
 struct ContactParameters {
-  double distance = 0;  // d [m]
+  double distance = 0;  // d [m]: the widest contact distance (the list's reach)
   double skin = 0;      // Verlet skin [m], > 0
   double horizon = 0;   // delta [m]: the length that scales the force law
   bool self_contact = false;
+};
+
+// The contact constants of one material law at its body's lattice. A pair of two laws
+// takes the means: k_ij = (k_i + k_j)/2, d_ij = (d_i + d_j)/2, delta_ij = (delta_i +
+// delta_j)/2, symmetric in i, j, so action equals reaction across spacings (issue 18).
+struct ContactLaw {
+  double stiffness = 0;  // k = stiffness x contact_micromodulus
+  double distance = 0;   // d [m]
+  double horizon = 0;    // delta [m]
 };
 
 // The micromodulus of an omega = 1 PMB material with the law's moduli: 18 K / (pi delta^4)
@@ -42,6 +51,7 @@ double contact_micromodulus(const MaterialLaw& law, int dimension, double horizo
                             double thickness);
 
 // The scalar s of a pair at distance r < d: f_i = -s V_j (y_j - y_i). Symmetric in i, j.
+// (k_ij, d and delta of the pair.)
 inline double contact_pair_scalar(double k_ij, double distance, double horizon, double r) {
   return k_ij * (distance - r) / (horizon * r);
 }
@@ -101,10 +111,10 @@ struct ContactReport {
 template <int D>
 class ContactForces {
  public:
-  // Members: the owned points (index < points.owned, not fictitious). material_stiffness[m]
-  // is k of material m (stiffness x contact_micromodulus).
-  ContactForces(const ContactParameters& params, std::vector<double> material_stiffness,
-                const PointStore<D>& points);
+  // Members: the owned points (index < points.owned, not fictitious). laws[m]: the contact
+  // constants of material law m (points.material). params.distance and horizon are set
+  // here from the laws (the widest d; the list searches d + skin).
+  ContactForces(ContactParameters params, std::vector<ContactLaw> laws, const PointStore<D>& points);
 
   // Brings the list up to date and adds the contact force density to points.internal_force.
   void add_forces(PointStore<D>& points, const BondFamilies& bonds);
@@ -112,7 +122,9 @@ class ContactForces {
   double energy(const PointStore<D>& points, const BondFamilies& bonds) const;
   // Adds the stable-step bound of the contact stiffness to S_i = sum_j C_ij V_j: 2^D partners
   // (the most that fit within d < spacing of a point without interpenetration) of
-  // stiffness k_ij / delta, for every member that moves.
+  // stiffness k_ij / delta_ij, for every member that moves, with V the larger of the two
+  // laws' point volumes (a coarse neighbour brings its larger volume; finer ones fit more
+  // partners of smaller volume in the same room).
   void add_stiffness(const PointStore<D>& points, std::vector<double>& stiffness) const;
 
   const ContactParameters& parameters() const { return params_; }
@@ -121,7 +133,7 @@ class ContactForces {
   const ContactReport& last() const { return last_; }
   double min_distance_seen() const { return min_seen_; }  // over every evaluation so far
   long max_pairs_seen() const { return max_pairs_; }
-  std::size_t bytes() const { return list_.bytes() + stiffness_.capacity() * sizeof(double); }
+  std::size_t bytes() const { return list_.bytes() + laws_.capacity() * sizeof(ContactLaw); }
 
   // Checkpoints, f(name, value): the list and the figures reported so far.
   template <typename F>
@@ -136,7 +148,7 @@ class ContactForces {
 
  private:
   ContactParameters params_;
-  std::vector<double> stiffness_;  // per material
+  std::vector<ContactLaw> laws_;  // per material law
   ContactVerletList<D> list_;
   ContactReport last_;
   double min_seen_;

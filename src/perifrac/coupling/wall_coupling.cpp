@@ -38,16 +38,31 @@ void WallCoupling<D>::set_mirror_roots(const std::vector<std::pair<Index, Index>
 }
 
 template <int D>
-double WallCoupling<D>::wall_intact(const PointStore<D>& solid, Index w) const {
-  if (static_cast<std::size_t>(w) >= solid_count_ && static_cast<std::size_t>(w) < root_of_.size() &&
-      root_of_[w] >= 0)
-    return intact(solid, root_of_[w]);
-  return intact(solid, w);
+void WallCoupling<D>::gather_walls(const PointStore<D>& solid) {
+  if (samples_.size() == 0 && solid.size() > 0) {  // not given: every point its own wall
+    samples_.parent.resize(solid.size());
+    samples_.offset.assign(solid.size(), Vec<D>::Zero());
+    samples_.rest.assign(solid.size(), dx_);
+    samples_.volume.assign(solid.volume.begin(), solid.volume.end());
+    for (std::size_t i = 0; i < solid.size(); ++i) samples_.parent[i] = static_cast<Index>(i);
+    samples_.real_count = solid.owned;
+  }
+  const long n = static_cast<long>(samples_.size());
+  wall_y_.resize(n);
+  wall_intact_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (long w = 0; w < n; ++w) {
+    const Index p = samples_.parent[w];
+    wall_y_[w] = solid.position[p] + samples_.offset[w];
+    const Index root = (static_cast<std::size_t>(p) < root_of_.size() && root_of_[p] >= 0) ? root_of_[p] : p;
+    wall_intact_[w] = intact(solid, root);
+  }
 }
 
 template <int D>
 void WallCoupling<D>::build_families(const FluidSystem<D>& fluid, const PointStore<D>& solid) {
-  solid_count_ = solid.owned;
+  gather_walls(solid);
+  solid_count_ = samples_.real_count;
   // With mirror_walls the images that stand for solid are walls too (the wall list decides
   // which at each rebuild). A symmetry plane mirrors the solid; the fluid on the far side is
   // the user's (a fluid region that reaches across the plane, as the Sneddon case's x = 0
@@ -55,7 +70,7 @@ void WallCoupling<D>::build_families(const FluidSystem<D>& fluid, const PointSto
   // image is the mirrored solid, and without it the fluid next to the plane had a truncated
   // M that pushed the face harder (Sneddon: 1.8 % at x = 0.1 l).
   const FluidPoints<D>& points = fluid.points();
-  const FluidFamily& walls = walls_.update(points.position, solid.position, solid_count_);
+  const FluidFamily& walls = walls_.update(points.position, wall_y_, solid_count_);
   const long n = static_cast<long>(points.size());
   const std::size_t bonds = walls.bonds();
   resize_with_slack(wall_weight_, bonds);
@@ -68,11 +83,11 @@ void WallCoupling<D>::build_families(const FluidSystem<D>& fluid, const PointSto
   for (long i = 0; i < n; ++i)
     for (std::int64_t k = offset[i]; k < offset[i + 1]; ++k) {
       const Index w = partner[k];
-      wall_weight_[k] = omega[k] * wall_intact(solid, w) * solid.volume[w];
+      wall_weight_[k] = omega[k] * wall_intact_[w] * samples_.volume[w];
     }
-  // Per solid point: its wall bonds in ascending fluid index, so that wall_pressures and
+  // Per wall point: its wall bonds in ascending fluid index, so that wall_pressures and
   // the reaction gather (no races) and add in the order of the serial scatter they replace.
-  transpose_csr(walls.offset, walls.partner, solid.size(), wall_t_);
+  transpose_csr(walls.offset, walls.partner, samples_.size(), wall_t_);
 }
 
 // Adami et al. (2012): p_w = sum_f [p_f + rho_f (g - a_w).(y_w - y_f)] W / sum W,
@@ -81,7 +96,7 @@ void WallCoupling<D>::build_families(const FluidSystem<D>& fluid, const PointSto
 template <int D>
 void WallCoupling<D>::wall_pressures(const FluidSystem<D>& fluid, const PointStore<D>& solid) {
   const FluidPoints<D>& points = fluid.points();
-  const std::size_t ns = solid.size();
+  const std::size_t ns = samples_.size();
   wall_p_.assign(ns, 0.0);
   wall_den_.assign(ns, 0.0);
   wall_rho_.assign(ns, material_.rho0);
@@ -94,15 +109,16 @@ void WallCoupling<D>::wall_pressures(const FluidSystem<D>& fluid, const PointSto
     if (begin == end) continue;
     // a_w: solid.force holds the total force density of the last evaluation (the step
     // plan evaluates the fluid before the solid's loads are summed anew).
-    const bool at_rest = (solid.flags[w] & kRigid) || options_.walls_at_rest;
-    const Vec<D> a_w = at_rest ? Vec<D>::Zero() : Vec<D>(solid.force[w] / solid.density[w]);
+    const Index ps = parent(static_cast<std::size_t>(w));
+    const bool at_rest = (solid.flags[ps] & kRigid) || options_.walls_at_rest;
+    const Vec<D> a_w = at_rest ? Vec<D>::Zero() : Vec<D>(solid.force[ps] / solid.density[ps]);
     double p = 0, den = 0;
     Vec<D> vbar = Vec<D>::Zero();
     for (std::int64_t s = begin; s < end; ++s) {
       const Index i = wall_t_.row[s];
       const double W = wall_omega[wall_t_.entry[s]];
       p += W * (points.pressure[i] +
-                points.density[i] * (gravity_ - a_w).dot(solid.position[w] - points.position[i]));
+                points.density[i] * (gravity_ - a_w).dot(wall_y_[w] - points.position[i]));
       den += W;
       vbar += W * points.velocity[i];
     }
@@ -117,14 +133,14 @@ void WallCoupling<D>::wall_pressures(const FluidSystem<D>& fluid, const PointSto
 }
 
 template <int D>
-void WallCoupling<D>::add_shape(FluidSystem<D>& fluid, const PointStore<D>& solid) const {
+void WallCoupling<D>::add_shape(FluidSystem<D>& fluid, const PointStore<D>&) const {
   const FluidPoints<D>& points = fluid.points();
   FluidFields<D>& fields = fluid.fields();
   const long n = static_cast<long>(points.size());
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i)
     for (std::int64_t k = offset()[i]; k < offset()[i + 1]; ++k) {
-      const Vec<D> Y = solid.position[partner()[k]] - points.position[i];
+      const Vec<D> Y = wall_y_[partner()[k]] - points.position[i];
       const double wv = wall_weight_[k];
       fields.shape[i].noalias() += (wv * Y) * Y.transpose();
       fields.support_grad[i] += wv * Y;
@@ -145,15 +161,15 @@ void WallCoupling<D>::add_velocity_gradient(FluidSystem<D>& fluid, const PointSt
   const FluidPoints<D>& points = fluid.points();
   FluidFields<D>& fields = fluid.fields();
   const long n = static_cast<long>(points.size());
-  const bool walls_rho = density_gradient && wall_rho_.size() == solid.size();
+  const bool walls_rho = density_gradient && wall_rho_.size() == samples_.size();
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i)
     for (std::int64_t k = offset()[i]; k < offset()[i + 1]; ++k) {
       const Index w = partner()[k];
-      const Vec<D> Y = solid.position[w] - points.position[i];
+      const Vec<D> Y = wall_y_[w] - points.position[i];
       const double r = Y.norm();
       const Vec<D> vi = points.velocity[i];
-      const Vec<D> vs = solid.velocity[w];
+      const Vec<D> vs = solid.velocity[parent(static_cast<std::size_t>(w))];
       Vec<D> rel = vs - vi;
       if (r > 0) {
         const Vec<D> N = Y / r;
@@ -181,36 +197,43 @@ void WallCoupling<D>::forces(FluidSystem<D>& fluid, const PointStore<D>& solid) 
     Vec<D> sum = Vec<D>::Zero();
     for (std::int64_t k = offset()[i]; k < offset()[i + 1]; ++k) {
       const Index w = partner()[k];
-      const Vec<D> Y = solid.position[w] - points.position[i];
+      const Vec<D> Y = wall_y_[w] - points.position[i];
       // T_f: the fluid point's own sigma M^-1 (paper), plus the wall's extrapolated
       // pressure with the fluid point's M^-1 (Adami, symmetric form).
       Mat<D> P = fields.stress_shape[i];
       if (options_.adami) P -= wall_p_[w] * fields.shape_inv[i];
       Vec<D> f = wall_weight_[k] * (P * Y);  // force density on i [N/m^3]
-      // T_r (Eqs. 33-34): an acceleration times the fluid density, |Y| < dx only.
+      // T_r (Eqs. 33-34): an acceleration times the fluid density, |Y| < r0 only, r0 = dx
+      // on one lattice (the rest distance, rest_distance()).
       const double r = Y.norm();
-      if (r < dx_ && rep > 0) {
-        const double re = std::max(r, 0.1 * dx_);
-        f -= (points.density[i] * rep * (1.0 - r / dx_) * wall_intact(solid, w) / (re * re)) * Y;
+      const double r0 = samples_.rest[w];
+      if (r < r0 && rep > 0) {
+        const double re = std::max(r, 0.1 * r0);
+        f -= (points.density[i] * rep * (1.0 - r / r0) * wall_intact_[w] / (re * re)) * Y;
       }
       wall_pair_force_[k] = points.volume[i] * f;
       sum += f;
     }
     fields.force[i] += sum;
   }
-  // The reaction on each solid point, gathered over its transposed wall family
-  // (ascending fluid index, as the serial scatter summed it).
-  reaction_.assign(solid.size(), Vec<D>::Zero());
-  const long nw =
-      wall_t_.offset.empty() ? 0 : static_cast<long>(std::min(solid.size(), wall_t_.offset.size() - 1));
+  // The reaction on each solid point: each wall point's pairs gathered over its transposed
+  // wall family (ascending fluid index, as the serial scatter summed it), then added to the
+  // point it moves with (itself, on the fluid's lattice: the same sum as before).
+  const long nw = wall_t_.offset.empty()
+                      ? 0
+                      : static_cast<long>(std::min(samples_.size(), wall_t_.offset.size() - 1));
+  wall_reaction_.assign(static_cast<std::size_t>(nw), Vec<D>::Zero());
 #pragma omp parallel for schedule(static)
   for (long w = 0; w < nw; ++w) {
-    if ((solid.flags[w] & kRigid) || static_cast<std::size_t>(w) >= solid_count_) continue;  // images: none
+    const Index ps = parent(static_cast<std::size_t>(w));
+    if ((solid.flags[ps] & kRigid) || static_cast<std::size_t>(w) >= solid_count_) continue;  // images: none
     Vec<D> r = Vec<D>::Zero();
     for (std::int64_t s = wall_t_.offset[w]; s < wall_t_.offset[w + 1]; ++s)
-      r -= wall_pair_force_[wall_t_.entry[s]] / solid.volume[w];
-    reaction_[w] = r;
+      r -= wall_pair_force_[wall_t_.entry[s]] / solid.volume[ps];
+    wall_reaction_[w] = r;
   }
+  reaction_.assign(solid.size(), Vec<D>::Zero());
+  for (long w = 0; w < nw; ++w) reaction_[parent(static_cast<std::size_t>(w))] += wall_reaction_[w];
 }
 
 template <int D>
@@ -230,8 +253,10 @@ long WallCoupling<D>::penetrations(const FluidSystem<D>& fluid, const PointStore
     if (offset().size() == n + 1)
       for (std::int64_t k = offset()[i]; k < offset()[i + 1] && !inside; ++k) {
         const Index w = partner()[k];
-        if (intact(solid, w) > 0.5 &&
-            (solid.position[w] - points.position[i]).squaredNorm() < 0.25 * dx_ * dx_)
+        const Index ps = parent(static_cast<std::size_t>(w));
+        const double r0 = samples_.rest[w];
+        if (intact(solid, ps) > 0.5 &&
+            (solid.position[ps] + samples_.offset[w] - points.position[i]).squaredNorm() < 0.25 * r0 * r0)
           inside = true;
       }
     for (const RegionPtr& region : rigid_regions)

@@ -13,6 +13,7 @@
 #include "perifrac/geometry/region.hpp"
 #include "perifrac/model/point_store.hpp"
 #include "perifrac/neighbors/csr_transpose.hpp"
+#include "perifrac/coupling/wall_sampling.hpp"
 #include "perifrac/neighbors/wall_neighbors.hpp"
 
 namespace perifrac {
@@ -34,6 +35,14 @@ class WallCoupling {
   // The symmetry planes' images (image index, real root): an image's intact share is its
   // root's.
   void set_mirror_roots(const std::vector<std::pair<Index, Index>>& roots);
+  // The wall points (wall_sampling.hpp), from the solid's points and their lattices; to be
+  // given before the first phase and again whenever the solid store changes. Not given:
+  // every solid point is its own wall at the fluid's spacing.
+  void set_walls(WallSamples<D> samples) {
+    samples_ = std::move(samples);
+    walls_.invalidate();
+  }
+  const WallSamples<D>& walls() const { return samples_; }
 
   // --- Phases, in the order the step plan calls them ---
   // Wall families at the current configuration (a Verlet list filtered anew), their
@@ -61,7 +70,8 @@ class WallCoupling {
   bool has_wall(Index i) const {
     return static_cast<std::size_t>(i + 1) < offset().size() && offset()[i + 1] > offset()[i];
   }
-  // Fluid points within dx/2 of an intact solid point or inside one of `rigid_regions`
+  // Fluid points within half the rest distance (dx/2 on one lattice) of an intact wall
+  // point or inside one of `rigid_regions`
   // (a leak through a wall).
   long penetrations(const FluidSystem<D>& fluid, const PointStore<D>& solid,
                     const std::vector<RegionPtr>& rigid_regions) const;
@@ -74,6 +84,8 @@ class WallCoupling {
   void for_each_state(F&& f) {
     walls_.for_each_state([&f](const std::string& name, auto& value) { f("list/" + name, value); });
     f("solid_count", solid_count_);
+    f("wall_y", wall_y_);
+    f("wall_intact", wall_intact_);
     f("wall_weight", wall_weight_);
     f("wall_pair_force", wall_pair_force_);
     f("wall_p", wall_p_);
@@ -89,21 +101,27 @@ class WallCoupling {
  private:
   const std::vector<std::int64_t>& offset() const { return walls_.family().offset; }
   const std::vector<Index>& partner() const { return walls_.family().partner; }
-  // The wall weight's share 1 - damage of solid point w (an image: that of its root).
-  double wall_intact(const PointStore<D>& solid, Index w) const;
+  // The wall points' positions and intact shares 1 - damage (an image: its root's) from
+  // the solid's current state.
+  void gather_walls(const PointStore<D>& solid);
+  Index parent(std::size_t w) const { return samples_.parent[w]; }
 
   WallCouplingOptions options_;
   FluidMaterial material_;
   double dx_ = 0;
+  WallSamples<D> samples_;
+  std::vector<Vec<D>> wall_y_;       // wall point positions at the last gather
+  std::vector<double> wall_intact_;  // their intact shares at the last gather
   Vec<D> gravity_ = Vec<D>::Zero();
   WallVerletList<D> walls_;
   std::vector<double> wall_weight_;      // omega (1 - damage) V_w: the weight in M, L and forces
   std::vector<Vec<D>> wall_pair_force_;  // force on the fluid point from this wall pair [N]
-  // The wall families per solid point: bond k and fluid point i, ascending i.
+  // The wall families per wall point: bond k and fluid point i, ascending i.
   CsrTranspose wall_t_;
-  // Per solid point (indexed like the solid store), valid where touched.
+  // Per wall point, valid where touched.
   std::vector<double> wall_p_, wall_rho_, wall_den_;
   std::vector<Vec<D>> wall_vbar_;
+  std::vector<Vec<D>> wall_reaction_;  // per wall point, before it goes to its solid point
   std::vector<Vec<D>> reaction_;  // force density on solid points [N/m^3]
   std::size_t solid_count_ = 0;
   std::vector<Index> root_of_;  // per solid index: the root of an image, else -1

@@ -14,7 +14,7 @@ namespace perifrac {
 struct FluidSetup {
   std::string file;               // the case file, for errors that point into it
   std::vector<FluidSpec> fluids;  // every fluid; the first one's parameters are the material's
-  double spacing = 0;             // dx, the lattice the fluid fills (the solids' lattice)
+  double spacing = 0;             // dx, the lattice the fluid fills (fluids.N.spacing, or the case's)
   double horizon_factor = 3;      // delta / dx
   double thickness = 1;           // 2D: volumes are area x thickness
   double lattice_angle_deg = 0;   // 2D lattice rotation
@@ -26,11 +26,11 @@ struct FluidSetup {
     FluidSetup s;
     s.file = spec.file;
     s.fluids = spec.fluids;
-    s.spacing = spec.spacing;
+    s.spacing = spec.fluid_spacing();
     s.horizon_factor = spec.horizon_factor;
     s.thickness = spec.thickness;
-    s.lattice_angle_deg = spec.lattice_angle_deg;
-    s.lattice_origin = spec.lattice_origin;
+    s.lattice_angle_deg = spec.fluid_lattice_angle();
+    s.lattice_origin = spec.fluid_lattice_origin();
     s.gravity = spec.gravity;
     return s;
   }

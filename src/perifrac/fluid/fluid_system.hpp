@@ -4,6 +4,7 @@
 // the fluid's phases one by one; the step plan (app/step_plan.cpp) calls them in order and
 // puts the wall coupling's phases (coupling/wall_coupling.hpp) between them, so the fluid
 // knows nothing of solids.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,10 @@ class FluidSystem {
   const Vec<D>& gravity() const { return gravity_; }
   const std::vector<Vec<D>>& initial_positions() const { return initial_position_; }
   const std::string& fluid_name(Index i) const { return names_[fluid_of_point_[i]]; }
+  // The points of fluid f (the setup's order).
+  long points_of(int f) const {
+    return static_cast<long>(std::count(fluid_of_point_.begin(), fluid_of_point_.end(), f));
+  }
   // sum omega V over a full lattice family, the point itself included (probe support).
   double full_support() const { return ref_.gamma0 + ref_.cell_volume; }
   // The stable time step (acoustic CFL, viscous, gravity terms).

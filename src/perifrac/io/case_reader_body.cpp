@@ -4,6 +4,7 @@
 
 #include "perifrac/io/case_reader_sections.hpp"
 #include "perifrac/io/parameter_fields.hpp"
+#include "perifrac/solid/toughness_calibration.hpp"
 
 namespace perifrac::case_detail {
 
@@ -69,6 +70,33 @@ void read_pre_strain(const CaseContext& ctx, const MapView& m, int dim, BodySpec
   }
 }
 
+// The body's own lattice (spacing, horizon, angle, origin); a horizon or angle of its own
+// must still have a toughness calibration when its material derives s_c from one.
+void read_body_lattice(const CaseContext& ctx, const MapView& m, const CaseSpec& spec,
+                       BodySpec& body) {
+  const int dim = spec.dimension;
+  const Section<BodySpec>& params = body_params();
+  read_field(ctx, m, params, "spacing", body, dim);
+  const auto horizon = read_field(ctx, m, params, "horizon", body, dim);
+  const auto angle = m.get("lattice_angle");
+  if (angle && dim != 2) ctx.fail(angle->key, angle->path, "'lattice_angle' applies only to 2D cases");
+  read_field(ctx, m, params, "lattice_angle", body, dim);
+  read_field(ctx, m, params, "lattice_origin", body, dim);
+  const MaterialSpec& mat = spec.materials.at(body.material);
+  if (!(horizon || angle) || !mat.fracture.derived_from_energy() ||
+      mat.fracture.calibration != FractureSpec::Calibration::lattice)
+    return;
+  const ToughnessRatio beta = lattice_toughness_ratio(toughness_query(
+      mat, dim, body.horizon_factor.value_or(spec.horizon_factor),
+      body.lattice_angle_deg.value_or(spec.lattice_angle_deg)));
+  if (beta.error.empty()) return;
+  const Entry& where = horizon ? *horizon : *angle;
+  ctx.fail(where.value, where.path,
+           fmt::format("{} (material '{}'); give it fracture_calibration: none for the "
+                       "uncalibrated s_c",
+                       beta.error, body.material));
+}
+
 }  // namespace
 
 void read_bodies(const CaseContext& ctx, const MapView& root, RegionReader& regions,
@@ -96,6 +124,7 @@ void read_bodies(const CaseContext& ctx, const MapView& root, RegionReader& regi
     read_field(ctx, m, params, "rigid", body, dim);
     read_field(ctx, m, params, "initial_velocity", body, dim);
     read_pre_strain(ctx, m, dim, body);
+    read_body_lattice(ctx, m, spec, body);
     body.source = ctx.ref(items[i].key, items[i].path);
     spec.bodies.push_back(std::move(body));
   }

@@ -25,6 +25,36 @@ InflowSpec read_inflow(const CaseContext& ctx, const Entry& entry, RegionReader&
   return in;
 }
 
+// The fluid's own lattice. Every fluid of a case fills one lattice: the fluid kernels
+// (families, Verlet list, reference sums) assume one spacing, and fluid-fluid families
+// across spacings would need a dual-horizon treatment (Ren et al. 2016) not in place.
+void read_fluid_lattice(const CaseContext& ctx, const MapView& m, int dimension,
+                        const CaseSpec& spec, FluidSpec& f) {
+  const Section<FluidSpec>& params = fluid_params();
+  const auto spacing = read_field(ctx, m, params, "spacing", f, dimension);
+  const auto angle = m.get("lattice_angle");
+  if (angle && dimension != 2)
+    ctx.fail(angle->key, angle->path, "'lattice_angle' applies only to 2D cases");
+  read_field(ctx, m, params, "lattice_angle", f, dimension);
+  const auto origin = read_field(ctx, m, params, "lattice_origin", f, dimension);
+  if (spec.fluids.empty()) return;
+  const FluidSpec& first = spec.fluids.front();
+  const auto differs = [](const auto& a, const auto& b, const auto& fallback) {
+    return a.value_or(fallback) != b.value_or(fallback);
+  };
+  const bool other_spacing = differs(f.spacing, first.spacing, spec.spacing);
+  const bool other_angle = differs(f.lattice_angle_deg, first.lattice_angle_deg, spec.lattice_angle_deg);
+  const bool other_origin = differs(f.lattice_origin, first.lattice_origin, spec.lattice_origin);
+  if (!(other_spacing || other_angle || other_origin)) return;
+  const std::optional<Entry>& given = other_spacing ? spacing : other_angle ? angle : origin;
+  const Entry& at = given ? *given : m.self();
+  ctx.fail(given ? at.value : at.key, at.path,
+           fmt::format("fluid '{}' is on another lattice than fluid '{}': every fluid of a case "
+                       "shares one spacing, lattice_angle and lattice_origin (fluids at several "
+                       "spacings are not supported)",
+                       f.name, first.name));
+}
+
 }  // namespace
 
 void read_fluids(const CaseContext& ctx, const MapView& root, RegionReader& regions,
@@ -51,6 +81,7 @@ void read_fluids(const CaseContext& ctx, const MapView& root, RegionReader& regi
                    fmt::format("duplicate fluid name '{}' (also used by {})", f.name, it->second));
       }
       if (auto e = m.get("region")) f.region = regions.read(*e);
+      read_fluid_lattice(ctx, m, dimension, spec, f);
       for (const char* key : {"rho0", "sound_speed", "tait_exponent", "background_pressure",
                               "viscosity", "hydrostatic_initial"})
         read_field(ctx, m, params, key, f, dimension);
@@ -81,8 +112,8 @@ void read_fluids(const CaseContext& ctx, const MapView& root, RegionReader& regi
   }
   if (auto section = root.get("coupling")) {
     const MapView m(ctx, *section);
-    for (const char* key : {"wall_model", "slip", "mirror_walls", "crack_flow", "crack_inlet",
-                            "crack_inlet_pressure", "crack_injection_rate"})
+    for (const char* key : {"wall_model", "slip", "mirror_walls", "wall_sampling", "crack_flow",
+                            "crack_inlet", "crack_inlet_pressure", "crack_injection_rate"})
       read_field(ctx, m, coupling_params(), key, spec.coupling, dimension);
     if (auto e = m.get("crack_flow");
         e && spec.coupling.crack_flow == CouplingSpec::CrackFlow::lubrication) {
@@ -119,6 +150,8 @@ std::string fluids_yaml(const CaseSpec& spec) {
   for (const FluidSpec& f : spec.fluids) {
     put(fmt::format("  - name: {}", yaml_string(f.name)));
     if (f.region) put(fmt::format("    region: {}", region_yaml(*f.region, dim)));
+    for (const char* key : {"spacing", "lattice_angle", "lattice_origin"})
+      if (!field_value(params.field(key), f, dim).empty()) put("    " + field_line(params, key, f, dim));
     for (const char* key : {"rho0", "sound_speed", "tait_exponent", "background_pressure",
                             "viscosity", "hydrostatic_initial"})
       put("    " + field_line(params, key, f, dim));
@@ -131,7 +164,8 @@ std::string fluids_yaml(const CaseSpec& spec) {
       put("    " + field_line(params, key, f, dim));
   }
   put("coupling:");
-  for (const char* key : {"wall_model", "slip", "mirror_walls", "crack_flow", "crack_inlet"})
+  for (const char* key :
+       {"wall_model", "slip", "mirror_walls", "wall_sampling", "crack_flow", "crack_inlet"})
     put("  " + field_line(coupling_params(), key, spec.coupling, dim));
   if (spec.coupling.crack_inlet_pressure)
     put("  " + field_line(coupling_params(), "crack_inlet_pressure", spec.coupling, dim));

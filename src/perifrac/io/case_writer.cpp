@@ -106,6 +106,9 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
     put(out, "    region: {}", region_text(b.region, dim, "body " + b.name));
     put(out, "    {}", line(body_params(), "rigid", b));
     put(out, "    {}", line(body_params(), "initial_velocity", b));
+    for (const char* key : {"spacing", "horizon", "lattice_angle", "lattice_origin"})
+      if (!field_value(body_params().field(key), b, dim).empty())
+        put(out, "    {}", line(body_params(), key, b));
     if (b.initial_displacement_gradient) {
       std::vector<std::string> rows;
       for (int r = 0; r < dim; ++r)

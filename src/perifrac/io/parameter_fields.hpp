@@ -59,7 +59,8 @@ struct NumberAccess {
 template <class S>
 using FieldAccess =
     std::variant<std::monostate, double S::*, long S::*, bool S::*, Vec3 S::*,
-                 std::optional<double> S::*, ChoiceAccess<S>, NumberAccess<S>>;
+                 std::optional<double> S::*, std::optional<Vec3> S::*, ChoiceAccess<S>,
+                 NumberAccess<S>>;
 
 // The rows are written with designated initialisers. GCC 12 fails with an internal error
 // on a std::vector member with a default initialiser here (and warns about omitted members
@@ -143,6 +144,8 @@ void set_field(const CaseContext& ctx, const Entry& e, const Field<S>& field, S&
           obj.*access = get_bool(ctx, e);
         else if constexpr (std::is_same_v<A, Vec3 S::*>)
           obj.*access = get_vector(ctx, e, dimension);
+        else if constexpr (std::is_same_v<A, std::optional<Vec3> S::*>)
+          obj.*access = get_vector(ctx, e, dimension);
         else
           access.set(obj, static_cast<int>(get_choice(ctx, e, choice_words(field.choices),
                                                       field.choice_noun)));
@@ -170,6 +173,8 @@ std::string field_value(const Field<S>& field, const S& obj, int dimension) {
           return fmt::format("{}", obj.*access);
         else if constexpr (std::is_same_v<A, Vec3 S::*>)
           return yaml_vector(obj.*access, dimension);
+        else if constexpr (std::is_same_v<A, std::optional<Vec3> S::*>)
+          return obj.*access ? yaml_vector(*(obj.*access), dimension) : std::string();
         else
           return choice_words(field.choices).at(static_cast<std::size_t>(access.get(obj)));
       },

@@ -72,6 +72,16 @@ const Section<FluidSpec>& fluid_params() {
            .doc = "the points of the fluid (leave out for a fluid that only flows in cracks, "
                   "coupling.crack_flow: lubrication)",
            .default_text = "required, except for a fluid that flows only in cracks"},
+          {.key = "spacing", .type = T::number, .access = &F::spacing, .bounds = {B::positive},
+           .doc = "the fluid's own lattice spacing [m] (every fluid of a case shares one); its "
+                  "horizon is discretization.horizon x this",
+           .default_text = "discretization.spacing"},
+          {.key = "lattice_angle", .type = T::number, .access = &F::lattice_angle_deg,
+           .bounds = {}, .doc = "2D only: rotation of the fluid's lattice [degrees]",
+           .default_text = "discretization.lattice_angle"},
+          {.key = "lattice_origin", .type = T::vector, .access = &F::lattice_origin,
+           .bounds = {}, .doc = "a node of the fluid's lattice [m]",
+           .default_text = "discretization.lattice_origin"},
           {.key = "rho0", .type = T::number, .access = &F::rho0, .bounds = {B::positive},
            .doc = "reference density rho0 [kg/m^3]", .required = true},
           {.key = "sound_speed", .type = T::number, .access = &F::sound_speed,
@@ -142,6 +152,14 @@ const Section<CouplingSpec>& coupling_params() {
            .choices = "no_slip|free_slip", .choice_noun = "slip"},
           {.key = "mirror_walls", .type = T::boolean, .access = &C::mirror_walls, .bounds = {},
            .doc = "mirror images of the solid (symmetry planes) are walls of the fluid"},
+          {.key = "wall_sampling", .type = T::choice,
+           .access = ChoiceAccess<C>{
+               [](const C& c) { return static_cast<int>(c.wall_sampling); },
+               [](C& c, int i) { c.wall_sampling = static_cast<C::WallSampling>(i); }},
+           .bounds = {},
+           .doc = "a solid at another spacing than the fluid: fluid_lattice (walls sampled on "
+                  "the fluid's lattice) or solid_points (its own points, with their volumes)",
+           .choices = "fluid_lattice|solid_points", .choice_noun = "wall sampling"},
           {.key = "crack_flow", .type = T::choice,
            .access = ChoiceAccess<C>{
                [](const C& c) { return static_cast<int>(c.crack_flow); },

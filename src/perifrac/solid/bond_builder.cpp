@@ -139,42 +139,49 @@ bool bond_crosses_precrack(const Vec3& p, const Vec3& q, const PrecrackSpec& cra
 template <int D>
 BondFamilies build_bonds(PointStore<D>& points, const std::vector<MaterialLaw>& laws,
                          const std::vector<PrecrackSpec>& precracks,
-                         const BondBuildOptions& options, BondFamilies* cut_by_precracks) {
+                         const std::vector<BondBuildOptions>& options_by_body,
+                         BondFamilies* cut_by_precracks) {
   const long n = static_cast<long>(points.size());
-  const double horizon = options.horizon;
   // With partial volumes the family holds every point whose cell overlaps the
   // horizon; without, the points whose centre lies within it.
   // (Lattice sums, docs/models.md: this reproduces the continuum deviatoric
   // response to about 1-2 % for omega = 1 and 1/r, where centres-only families
   // with shares are 4-12 % off.)
-  const double reach = options.partial_volumes ? 0.5 * options.spacing * std::sqrt(double(D)) : 0.0;
-  const double search = (horizon + reach) * (1 + 1e-9);
-  CellGrid<D> grid(points.reference, search);
+  auto reach_of = [](const BondBuildOptions& o) {
+    return o.partial_volumes ? 0.5 * o.spacing * std::sqrt(double(D)) : 0.0;
+  };
+  double widest = 0;
+  for (const BondBuildOptions& o : options_by_body) widest = std::max(widest, o.horizon + reach_of(o));
+  CellGrid<D> grid(points.reference, widest * (1 + 1e-9));
 
-  // Partial-volume shares depend only on the offset in lattice units: cache them.
-  Mat<D> to_lattice = Mat<D>::Identity();
-  if constexpr (D == 2) {
-    const double c = std::cos(options.lattice_angle_rad), s = std::sin(options.lattice_angle_rad);
-    to_lattice << c, s, -s, c;
-  }
-  std::map<std::array<long, D>, double> share_cache;
+  // Partial-volume shares depend only on the body and the offset in lattice units: cache them.
+  std::vector<Mat<D>> to_lattice(options_by_body.size(), Mat<D>::Identity());
+  if constexpr (D == 2)
+    for (std::size_t b = 0; b < options_by_body.size(); ++b) {
+      const double c = std::cos(options_by_body[b].lattice_angle_rad),
+                   s = std::sin(options_by_body[b].lattice_angle_rad);
+      to_lattice[b] << c, s, -s, c;
+    }
+  std::map<std::array<long, D + 1>, double> share_cache;
   std::mutex cache_mutex;
-  auto share_of = [&](const Vec<D>& xi) {
+  auto share_of = [&](int body, const Vec<D>& xi) {
+    const BondBuildOptions& options = options_by_body[body];
     if (!options.partial_volumes) return 1.0;
-    if (xi.norm() + 0.5 * options.spacing * std::sqrt(double(D)) <= horizon) return 1.0;
+    if (xi.norm() + 0.5 * options.spacing * std::sqrt(double(D)) <= options.horizon) return 1.0;
     // The share is invariant under reflections and permutations of the lattice
     // axes: key the cache on the sorted absolute offsets so that every member of
     // a symmetry class gets the bit-identical share (lattice symmetry of the sums).
-    Vec<D> local = (to_lattice * xi).cwiseAbs();
+    Vec<D> local = (to_lattice[body] * xi).cwiseAbs();
     std::sort(local.data(), local.data() + D);
-    std::array<long, D> key;
+    std::array<long, D + 1> key;
     for (int d = 0; d < D; ++d) key[d] = std::lround(local[d] / options.spacing * 1e6);
+    key[D] = body;
     {
       std::lock_guard lock(cache_mutex);
       auto it = share_cache.find(key);
       if (it != share_cache.end()) return it->second;
     }
-    const double value = partial_volume_share<D>(local, horizon, options.spacing);
+    const double value = partial_volume_share<D>(local, options.horizon, options.spacing);
     std::lock_guard lock(cache_mutex);
     share_cache[key] = value;
     return value;
@@ -187,6 +194,9 @@ BondFamilies build_bonds(PointStore<D>& points, const std::vector<MaterialLaw>& 
     if (points.flags[i] & (kRigid | kFictitious)) continue;
     const Vec<D>& xi_pos = points.reference[i];
     const MaterialLaw& law = laws[points.material[i]];
+    const int body = points.body[i];
+    const BondBuildOptions& options = options_by_body[body];
+    const double search = (options.horizon + reach_of(options)) * (1 + 1e-9);
     grid.for_each_within(xi_pos, search, [&](Index j) {
       if (j == i || points.body[j] != points.body[i] || (points.flags[j] & kRigid)) return;
       const Vec<D> xi = points.reference[j] - xi_pos;
@@ -198,14 +208,14 @@ BondFamilies build_bonds(PointStore<D>& points, const std::vector<MaterialLaw>& 
       }
       const double r = xi.norm();
       if (cut_by_precracks && keep < 1.0) {  // the share the precracks took
-        const double full = share_of(xi);
+        const double full = share_of(body, xi);
         if (full > 0) {
           cut_partners[i].push_back(j);
           cut_weights[i].push_back(static_cast<float>(law.influence(r) * full * (1.0 - std::max(keep, 0.0))));
         }
       }
       if (keep <= 0) return;
-      const double share = share_of(xi) * keep;
+      const double share = share_of(body, xi) * keep;
       if (share <= 0) return;
       partners[i].push_back(j);
       weights[i].push_back(static_cast<float>(law.influence(r) * share));
@@ -245,10 +255,10 @@ BondFamilies build_bonds(PointStore<D>& points, const std::vector<MaterialLaw>& 
 }
 
 template BondFamilies build_bonds<2>(PointStore<2>&, const std::vector<MaterialLaw>&,
-                                     const std::vector<PrecrackSpec>&, const BondBuildOptions&,
-                                     BondFamilies*);
+                                     const std::vector<PrecrackSpec>&,
+                                     const std::vector<BondBuildOptions>&, BondFamilies*);
 template BondFamilies build_bonds<3>(PointStore<3>&, const std::vector<MaterialLaw>&,
-                                     const std::vector<PrecrackSpec>&, const BondBuildOptions&,
-                                     BondFamilies*);
+                                     const std::vector<PrecrackSpec>&,
+                                     const std::vector<BondBuildOptions>&, BondFamilies*);
 
 }  // namespace perifrac

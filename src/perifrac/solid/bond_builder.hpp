@@ -14,10 +14,13 @@ namespace perifrac {
 // Also fills points.weighted_volume (m = sum omega beta |xi|^2 V'). With `cut_by_precracks`,
 // fills it with the shares the precracks took, as broken bonds (weight omega beta cut share,
 // intact 0): the crack's faces for solid/crack_opening, which are not in the families.
+// options_by_body[b]: the horizon and lattice of body b's points (each body at its own
+// spacing, issue 18); bonds never join two bodies, so each family is one lattice's.
 template <int D>
 BondFamilies build_bonds(PointStore<D>& points, const std::vector<MaterialLaw>& laws,
                          const std::vector<PrecrackSpec>& precracks,
-                         const BondBuildOptions& options, BondFamilies* cut_by_precracks = nullptr);
+                         const std::vector<BondBuildOptions>& options_by_body,
+                         BondFamilies* cut_by_precracks = nullptr);
 
 // The share of the bond p-q cut by the precrack (segment in 2D, parallelogram in 3D):
 // 0 (it does not cross), 1 (it crosses inside), 1/2 through an end (an edge in 3D), the

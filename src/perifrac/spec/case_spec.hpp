@@ -3,6 +3,7 @@
 // applying every default, so that code downstream never sees a missing value.
 // Everything is SI. `source_line` fields let later stages report errors that
 // point back into the file.
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <string>
@@ -85,6 +86,12 @@ struct BodySpec {
   // dimension x dimension block is used (zero elsewhere in 2D); absent: y = X.
   std::optional<Mat<3>> initial_displacement_gradient;
   Vec3 initial_displacement_origin = Vec3::Zero();  // X0; given only with the gradient
+  // The body's own lattice (issue 18): absent, the case's discretization. The horizon is
+  // horizon_factor x spacing, the case's factor unless given here.
+  std::optional<double> spacing;
+  std::optional<double> horizon_factor;
+  std::optional<double> lattice_angle_deg;
+  std::optional<Vec3> lattice_origin;
   SourceRef source;
 };
 
@@ -184,6 +191,12 @@ struct FluidSpec {
   // is the truncated continuity sum, not physics (docs/fluid.md). Off by default.
   bool surface_density_floor = false;
   std::optional<InflowSpec> inflow;  // absent: no injection
+  // The fluid's own lattice (issue 18): absent, the case's discretization. Every fluid of a
+  // case shares one lattice (the reader refuses others); its horizon is the case's
+  // horizon factor x its spacing.
+  std::optional<double> spacing;
+  std::optional<double> lattice_angle_deg;
+  std::optional<Vec3> lattice_origin;
   SourceRef source;
 };
 
@@ -195,6 +208,10 @@ struct CouplingSpec {
   // Mirror images of the solid (symmetry planes) act as walls of the fluid where no fluid
   // point lies within dx/2 of them (docs/coupling.md, "Symmetry planes").
   bool mirror_walls = true;
+  // A solid body on another lattice than the fluid's (issue 18): seen through wall samples
+  // on the fluid's lattice (coupling/wall_sampling.hpp), or through its own points.
+  enum class WallSampling { fluid_lattice, solid_points };
+  WallSampling wall_sampling = WallSampling::fluid_lattice;
   // Crack flow (docs/coupling.md, "Crack flow"): none keeps the paper's method (the fluid's
   // points are the only fluid); lubrication carries fluid in the cracks on the crack cells of
   // the broken bonds with the cubic law (the first fluid's equation of state and viscosity).
@@ -277,6 +294,45 @@ struct CaseSpec {
   TimeSpec time;
   OutputSpec output;
   double horizon() const { return horizon_factor * spacing; }
+
+  // Each body's and fluid's own lattice, the case's where the entry gives none.
+  double body_spacing(std::size_t b) const { return bodies[b].spacing.value_or(spacing); }
+  double body_horizon_factor(std::size_t b) const {
+    return bodies[b].horizon_factor.value_or(horizon_factor);
+  }
+  double body_horizon(std::size_t b) const { return body_horizon_factor(b) * body_spacing(b); }
+  double body_lattice_angle(std::size_t b) const {
+    return bodies[b].lattice_angle_deg.value_or(lattice_angle_deg);
+  }
+  Vec3 body_lattice_origin(std::size_t b) const {
+    return bodies[b].lattice_origin.value_or(lattice_origin);
+  }
+  double fluid_spacing() const {  // the fluids' one lattice
+    return fluids.empty() ? spacing : fluids[0].spacing.value_or(spacing);
+  }
+  double fluid_horizon() const { return horizon_factor * fluid_spacing(); }
+  double fluid_lattice_angle() const {
+    return fluids.empty() ? lattice_angle_deg : fluids[0].lattice_angle_deg.value_or(lattice_angle_deg);
+  }
+  Vec3 fluid_lattice_origin() const {
+    return fluids.empty() ? lattice_origin : fluids[0].lattice_origin.value_or(lattice_origin);
+  }
+  std::vector<double> body_spacings() const {
+    std::vector<double> out;
+    for (std::size_t b = 0; b < bodies.size(); ++b) out.push_back(body_spacing(b));
+    return out;
+  }
+  // The widest horizon and the finest spacing over every body (and the fluids with points).
+  double max_body_horizon() const {
+    double h = 0;
+    for (std::size_t b = 0; b < bodies.size(); ++b) h = std::max(h, body_horizon(b));
+    return h;
+  }
+  double min_body_spacing() const {
+    double h = bodies.empty() ? spacing : body_spacing(0);
+    for (std::size_t b = 0; b < bodies.size(); ++b) h = std::min(h, body_spacing(b));
+    return h;
+  }
 };
 
 }  // namespace perifrac

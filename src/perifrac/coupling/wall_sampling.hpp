@@ -1,0 +1,44 @@
+#pragma once
+// Which points the fluid sees as walls (issue 18; docs/coupling.md, "Walls at another
+// spacing"). A solid body on the fluid's own lattice is its own wall, point for point, as
+// the paper has it. A body on another lattice is, with `resample`, seen through wall
+// samples: the nodes of the fluid's lattice inside each of its points' reference cells,
+// each of the fluid's cell volume, moving rigidly with the point whose cell holds it and
+// handing it its reaction. The fluid next to such a wall then sees the lattice it would see
+// next to a wall of its own spacing (the hydrostatic tank with walls at 1.5 dx: pressure
+// error 0.07 using the solid's points directly, 0.004 on one lattice). Without `resample`
+// every solid point is a wall with its own volume (coupling.wall_sampling: solid_points).
+#include <cstdint>
+#include <vector>
+
+#include "perifrac/core/types.hpp"
+#include "perifrac/model/point_store.hpp"
+#include "perifrac/solid/body_lattice.hpp"
+
+namespace perifrac {
+
+struct LatticeFrame {
+  double spacing = 0;
+  double angle_deg = 0;  // 2D rotation
+  Vec3 origin = Vec3::Zero();
+  bool operator==(const LatticeFrame&) const = default;
+};
+
+template <int D>
+struct WallSamples {
+  std::vector<Index> parent;     // the solid point each wall point moves with
+  std::vector<Vec<D>> offset;    // y_wall = y_parent + offset (zero for a point itself)
+  std::vector<double> volume;    // V of the wall point [m^3]
+  std::vector<double> rest;      // distance of a fluid point at rest next to it [m]
+  std::size_t real_count = 0;    // [0, real_count): of real solid points; beyond: of images
+  bool resampled = false;        // some body is seen through samples
+  std::size_t size() const { return parent.size(); }
+};
+
+// The wall points of every solid point (real ones first, then the mirror images from
+// solid.owned on), in solid-index order. bodies[b]: body b's lattice; fluid: the fluid's.
+template <int D>
+WallSamples<D> sample_walls(const PointStore<D>& solid, const std::vector<BodyLattice>& bodies,
+                            const LatticeFrame& fluid, double thickness, bool resample);
+
+}  // namespace perifrac
