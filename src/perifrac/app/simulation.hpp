@@ -93,6 +93,8 @@ class Simulation {
   }
   // The coupled fluid (null when the case has no fluids).
   const FluidSystem<D>* fluid() const { return fluid_.get(); }
+  // The fluid's walls (null when the case has no fluid points).
+  const WallCoupling<D>* wall_coupling() const { return walls_.get(); }
   // The crack flow (null unless coupling.crack_flow: lubrication).
   const CrackFlowCoupling<D>* crack_flow() const { return crack_flow_.get(); }
   // The fluid's totals and the points that leaked into a solid (fluid cases only).

@@ -66,6 +66,8 @@ class WallCoupling {
   void forces(FluidSystem<D>& fluid, const PointStore<D>& solid);
   // solid.force += the reaction force density of the last forces().
   void add_reaction(PointStore<D>& solid) const;
+  // The wall families of the last build_families(): partners index walls().
+  const FluidFamily& families() const { return walls_.family(); }
   // A fluid point with a wall neighbour (of the last build_families()).
   bool has_wall(Index i) const {
     return static_cast<std::size_t>(i + 1) < offset().size() && offset()[i + 1] > offset()[i];

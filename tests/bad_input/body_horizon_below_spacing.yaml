@@ -1,0 +1,17 @@
+# expect: 15 bodies.0.horizon
+dimension: 2
+discretization:
+  spacing: 0.001
+materials:
+  rock:
+    density: 2500
+    youngs_modulus: 1e10
+    poisson_ratio: 0.2
+bodies:
+  - name: plate
+    material: rock
+    region: {box: {min: [0, 0], max: [0.1, 0.1]}}
+    spacing: 0.002
+    horizon: 0.5
+time:
+  steps: 10
