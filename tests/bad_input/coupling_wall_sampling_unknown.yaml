@@ -1,4 +1,4 @@
-# expect: 19 coupling.wall_sampling
+# expect: 20 coupling.wall_sampling
 dimension: 2
 discretization:
   spacing: 0.001

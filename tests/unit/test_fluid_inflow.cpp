@@ -118,7 +118,8 @@ TEST(FluidInflow, RotatedLatticeRepeatsByItsPeriod) {
 }
 
 // tests/bad_input_setup: cases the reader accepts but the run rejects when it fills the
-// lattice (the inflow needs the fluid's points): InputError at the line and key of the
+// lattice (the inflow needs the fluid's points; the crack flow, the bodies' spacings):
+// InputError at the line and key of the
 // first line's "# expect: LINE KEY" (the command maps it to exit code 2).
 TEST(FluidInflow, SetupErrorsNameTheInflow) {
   namespace fs = std::filesystem;
@@ -139,7 +140,7 @@ TEST(FluidInflow, SetupErrorsNameTheInflow) {
     }
     ++files;
   }
-  EXPECT_EQ(files, 3);
+  EXPECT_EQ(files, 4);
 }
 
 TEST(DamageFront, FurthestDamagedPointAlongTheDirection) {
