@@ -103,6 +103,9 @@ precracks:
 boundary_conditions:
   - {region: {box: {min: [0, 0, 0], max: [0.01, 0.1, 0.1]}}, fixed: [x, y, z]}
   - {region: {everywhere: {}}, velocity: {z: -1, x: 0.5}, body: pipe}
+  - {region: {tube: {center: [2, 0, 0], inner_radius: 0.04, outer_radius: 0.05, length_min: 0,
+                     length_max: 0.1}}, body: body2, ramp_steps: 40,
+     cylinder_stress: {xx: -2e6, yy: -1e6, center: [2, 0, 0], radius: 0.05, length: 0.1}}
 symmetry_planes: [{axis: z, position: 0}]
 probes: [{point: [0.1, 0.1, 0.1], field: displacement}]
 contact: {}

@@ -3,6 +3,8 @@
 #include "perifrac/bc/face_layer.hpp"
 #include "perifrac/core/error.hpp"
 
+#include <numbers>
+
 namespace perifrac {
 
 namespace {
@@ -26,6 +28,30 @@ void resolve_pressure(const CaseSpec& spec, const BoundarySpec& bc, int body_fil
   const double area = (bc.face_b - bc.face_a).norm() * (D == 2 ? spec.thickness : 1.0);
   resolved.body_force = from3<D>(bc.face_normal.normalized()) * (*bc.pressure * area / volume);
   resolved.ramp_steps = bc.ramp_steps;
+}
+
+// The traction t = (sigma_xx n_x, sigma_yy n_y, 0) on the lateral surface (area 2 pi R L) of
+// a vertical cylinder, n radial: each of the region's points gets t(n_i) 2 pi R L / sum V, so
+// the layers carry the surface's traction in proportion to volume (as a face pressure does)
+// and the total is the surface integral of sigma . n (zero: a balanced confinement).
+template <int D>
+void resolve_cylinder_stress(const CaseSpec& spec, const BoundarySpec& bc, const PointStore<D>& points,
+                             ResolvedBoundary<D>& resolved) {
+  if constexpr (D == 3) {
+    double volume = 0;
+    for (Index i : resolved.points) volume += points.volume[i];
+    const double scale = 2 * std::numbers::pi * bc.cylinder_radius * bc.cylinder_length / volume;
+    for (Index i : resolved.points) {
+      Vec<3> n = points.reference[i] - bc.cylinder_center;
+      n[2] = 0;
+      if (!(n.norm() > 0))
+        throw InputError(spec.file, bc.source.line, bc.source.column, bc.source.key + ".cylinder_stress",
+                         "a point of the region lies on the cylinder's axis (no radial direction)");
+      n.normalize();
+      resolved.point_force.push_back(
+          Vec<3>((*bc.cylinder_stress)[0] * n[0], (*bc.cylinder_stress)[1] * n[1], 0) * scale);
+    }
+  }
 }
 
 }  // namespace
@@ -68,6 +94,7 @@ void BoundarySet<D>::resolve(const CaseSpec& spec, const std::vector<std::string
       resolved.body_force[d] = bc.body_force[d];
     }
     resolved.ramp_steps = bc.ramp_steps;
+    if (bc.cylinder_stress) resolve_cylinder_stress(spec, bc, points, resolved);
     for (Index i : resolved.points) {
       for (int d = 0; d < D; ++d)
         if (resolved.constrained[d]) points.flags[i] |= fixed_flag(d);
@@ -91,8 +118,10 @@ template <int D>
 void BoundarySet<D>::add_body_forces(PointStore<D>& points, long step) const {
   for (const auto& bc : boundaries_) {
     if (!bc.has_body_force()) continue;
-    const Vec<D> b = bc.body_force * bc.ramp(step);
+    const double ramp = bc.ramp(step);
+    const Vec<D> b = bc.body_force * ramp;
     for (Index i : bc.points) points.force[i] += b;
+    for (std::size_t k = 0; k < bc.point_force.size(); ++k) points.force[bc.points[k]] += bc.point_force[k] * ramp;
   }
 }
 

@@ -16,8 +16,9 @@ struct ResolvedBoundary {
   bool constrained[3] = {false, false, false};  // fixed or prescribed velocity
   double velocity[3] = {0, 0, 0};               // prescribed velocity (0 when fixed)
   Vec<D> body_force = Vec<D>::Zero();
+  std::vector<Vec<D>> point_force;  // a body force per point (cylinder_stress); else empty
   long ramp_steps = 0;
-  bool has_body_force() const { return body_force.squaredNorm() > 0; }
+  bool has_body_force() const { return body_force.squaredNorm() > 0 || !point_force.empty(); }
   bool has_constraint() const { return constrained[0] || constrained[1] || constrained[2]; }
   double ramp(long step) const {
     if (ramp_steps <= 0) return 1.0;

@@ -35,6 +35,23 @@ void read_damage_front(const CaseContext& ctx, const MapView& m, int dim, ProbeS
       ctx.fail(e->key, e->path, fmt::format("'{}' applies only to fluid_front probes", key));
 }
 
+// cylinder_stress: {xx, yy, center, radius, length} (3D; boundary_params, docs/case-file.md).
+void read_cylinder_stress(const CaseContext& ctx, const MapView& m, int dim, BoundarySpec& bc) {
+  const auto e = m.get("cylinder_stress");
+  if (!e) return;
+  if (dim != 3) ctx.fail(e->key, e->path, "cylinder_stress is 3D only (the axis is z)");
+  if (bc.pressure) ctx.fail(e->key, e->path, "cylinder_stress and pressure exclude each other");
+  const MapView c(ctx, *e);
+  const ParamBounds positive{ParamBounds::Kind::positive};
+  const double xx = read_number(ctx, c.require("xx"), ParamBounds{});
+  const auto yy_entry = c.get("yy");
+  const double yy = yy_entry ? read_number(ctx, *yy_entry, ParamBounds{}) : 0.0;
+  bc.cylinder_stress = Vec3(xx, yy, 0);
+  bc.cylinder_center = get_vector(ctx, c.require("center"), 3);
+  bc.cylinder_radius = read_number(ctx, c.require("radius"), positive);
+  bc.cylinder_length = read_number(ctx, c.require("length"), positive);
+}
+
 }  // namespace
 
 void read_boundaries(const CaseContext& ctx, const MapView& root, RegionReader& regions,
@@ -81,6 +98,7 @@ void read_boundaries(const CaseContext& ctx, const MapView& root, RegionReader& 
       }
     }
     read_field(ctx, m, params, "body_force", bc, dim);
+    read_cylinder_stress(ctx, m, dim, bc);
     read_field(ctx, m, params, "ramp_steps", bc, dim);
     read_field(ctx, m, params, "no_fail", bc, dim);
     bc.source = ctx.ref(items[i].key, items[i].path);

@@ -153,6 +153,10 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
     }
     put(out, "    fixed: [{}]", join(fixed, ", "));
     put(out, "    velocity: {{{}}}", join(velocity, ", "));
+    if (bc.cylinder_stress)
+      put(out, "    cylinder_stress: {{xx: {}, yy: {}, center: {}, radius: {}, length: {}}}",
+          num((*bc.cylinder_stress)[0]), num((*bc.cylinder_stress)[1]),
+          yaml_vector(bc.cylinder_center, 3), num(bc.cylinder_radius), num(bc.cylinder_length));
     for (const char* key : {"body_force", "ramp_steps", "no_fail"})
       put(out, "    {}", line(boundary_params(), key, bc));
   }

@@ -125,6 +125,15 @@ struct BoundarySpec {
   std::optional<double> pressure;  // Pa; > 0 pushes the material along `normal`
   Vec3 face_a = Vec3::Zero(), face_b = Vec3::Zero();
   Vec3 face_normal = Vec3::Zero();  // from the face into the loaded material (any length)
+  // 3D: the traction sigma . n of a horizontal stress (sigma_xx, sigma_yy; < 0 compresses) on
+  // the lateral surface of a vertical cylinder (axis along z through `cylinder_center`, radius
+  // `cylinder_radius`, height `cylinder_length`), spread over the region's points (the outer
+  // layers) in proportion to volume, n the radial unit vector at each point (a confined
+  // laboratory specimen, validation/sandstone_injection).
+  std::optional<Vec3> cylinder_stress;  // (sigma_xx, sigma_yy, unused) [Pa]
+  Vec3 cylinder_center = Vec3::Zero();
+  double cylinder_radius = 0;
+  double cylinder_length = 0;
   SourceRef source;
 };
 
