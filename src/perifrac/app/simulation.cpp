@@ -127,8 +127,10 @@ void Simulation<D>::build_fluid() {
   walls_->set_mirror_roots(mirrors_.roots());
   const LatticeFrame fluid_frame{spec_.fluid_spacing(), spec_.fluid_lattice_angle(),
                                  spec_.fluid_lattice_origin()};
+  std::vector<RegionPtr> body_regions;
+  for (const BodySpec& body : spec_.bodies) body_regions.push_back(body.region);
   walls_->set_walls(sample_walls<D>(
-      points_, lattice_plan_.bodies, fluid_frame, spec_.thickness,
+      points_, lattice_plan_.bodies, body_regions, fluid_frame, spec_.thickness,
       spec_.coupling.wall_sampling == CouplingSpec::WallSampling::fluid_lattice));
   held_ = std::make_unique<HeldFluidFollower<D>>(*fluid_);
   for (const BodySpec& body : spec_.bodies)

@@ -60,7 +60,8 @@ void nodes_in_cell(const Vec<D>& x, double dx, const Mat<D>& cell_rotation, cons
 
 template <int D>
 WallSamples<D> sample_walls(const PointStore<D>& solid, const std::vector<BodyLattice>& bodies,
-                            const LatticeFrame& fluid, double thickness, bool resample) {
+                            const std::vector<RegionPtr>& regions, const LatticeFrame& fluid,
+                            double thickness, bool resample) {
   WallSamples<D> walls;
   const double fluid_volume =
       D == 3 ? std::pow(fluid.spacing, 3) : fluid.spacing * fluid.spacing * thickness;
@@ -81,7 +82,11 @@ WallSamples<D> sample_walls(const PointStore<D>& solid, const std::vector<BodyLa
     walls.resampled = true;
     nodes_in_cell<D>(solid.reference[i], body.spacing, rotation<D>(body.angle_deg), fluid,
                      fluid_rotation, nodes);
+    const Region* region = i < solid.owned && solid.body[i] < static_cast<int>(regions.size())
+                               ? regions[solid.body[i]].get()
+                               : nullptr;
     for (const Vec<D>& node : nodes) {
+      if (region && !region->contains(to3<D>(node), D, 1e-9 * fluid.spacing)) continue;
       walls.parent.push_back(p);
       walls.offset.push_back(node - solid.reference[i]);
       walls.volume.push_back(fluid_volume);
@@ -93,8 +98,10 @@ WallSamples<D> sample_walls(const PointStore<D>& solid, const std::vector<BodyLa
 }
 
 template WallSamples<2> sample_walls<2>(const PointStore<2>&, const std::vector<BodyLattice>&,
-                                        const LatticeFrame&, double, bool);
+                                        const std::vector<RegionPtr>&, const LatticeFrame&, double,
+                                        bool);
 template WallSamples<3> sample_walls<3>(const PointStore<3>&, const std::vector<BodyLattice>&,
-                                        const LatticeFrame&, double, bool);
+                                        const std::vector<RegionPtr>&, const LatticeFrame&, double,
+                                        bool);
 
 }  // namespace perifrac

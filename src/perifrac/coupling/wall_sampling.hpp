@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "perifrac/core/types.hpp"
+#include "perifrac/geometry/region.hpp"
 #include "perifrac/model/point_store.hpp"
 #include "perifrac/solid/body_lattice.hpp"
 
@@ -36,9 +37,14 @@ struct WallSamples {
 };
 
 // The wall points of every solid point (real ones first, then the mirror images from
-// solid.owned on), in solid-index order. bodies[b]: body b's lattice; fluid: the fluid's.
+// solid.owned on), in solid-index order. bodies[b]: body b's lattice and regions[b] its
+// region; fluid: the fluid's lattice. A real point's samples are the nodes in its cell that
+// also lie in its body's region: where the body's surface does not follow its cells (a
+// curved borehole wall), a cell reaches beyond the region, and a sample there could sit on
+// a fluid point (an image's samples are not filtered: its region is the mirror image's).
 template <int D>
 WallSamples<D> sample_walls(const PointStore<D>& solid, const std::vector<BodyLattice>& bodies,
-                            const LatticeFrame& fluid, double thickness, bool resample);
+                            const std::vector<RegionPtr>& regions, const LatticeFrame& fluid,
+                            double thickness, bool resample);
 
 }  // namespace perifrac
