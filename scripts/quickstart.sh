@@ -4,5 +4,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
-build/perifrac run examples/plate_tension.yaml -o out/plate_tension --overwrite
-echo "Output in out/plate_tension: open out/plate_tension/plate_tension.pvd in ParaView."
+# The default example: a fluid-driven fracture (examples/README.md), then its pictures.
+build/perifrac run examples/fluid_fracture.yaml -o out/fluid_fracture --overwrite
+/usr/bin/python3 tools/plot.py out/fluid_fracture
+echo "Output in out/fluid_fracture: out/fluid_fracture/fluid_fracture_frame.png (damage and the"
+echo "crack's water pressure), fluid_fracture_series.png; open fluid_fracture.pvd in ParaView."

@@ -57,8 +57,8 @@ set_tests_properties(plot_writes_pngs PROPERTIES LABELS output ENVIRONMENT OMP_N
 # (examples/README.md). Dynamic cases: time.steps replaces their end_time; the static
 # Sneddon case: a loose tolerance so that it converges (exit 0) within a few hundred
 # iterations.
-set(PERIFRAC_EXAMPLES plate_tension correspondence_plate contact_blocks dam_break_2d
-    sneddon_crack kgd_injection)
+set(PERIFRAC_EXAMPLES fluid_fracture plate_tension correspondence_plate contact_blocks
+    dam_break_2d sneddon_crack kgd_injection)
 foreach(example ${PERIFRAC_EXAMPLES})
   set(case ${CMAKE_SOURCE_DIR}/examples/${example}.yaml)
   if(example STREQUAL "sneddon_crack")

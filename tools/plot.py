@@ -141,6 +141,10 @@ def plot_frame(pvd: Path, out: Path, index: int | None) -> Path:
     s = marker_size(axes[0], fig, dx)
     panels = [(damage, "damage (0 … 1)", "viridis", (0.0, 1.0)),
               (umag, "|displacement| (m)", "plasma", None)]
+    crack_p = solid.fields.get("crack_pressure")
+    if crack_p is not None and np.any(crack_p > 0):  # the crack flow's water, on its faces
+        panels[1] = (np.where(crack_p > 0, crack_p, np.nan), "crack fluid pressure (Pa)", "coolwarm",
+                     (0.0, float(np.nanmax(crack_p))))
     for ax, (values, label, cmap, lim) in zip(axes, panels):
         kw = {} if lim is None else {"vmin": lim[0], "vmax": lim[1]}
         m = mask.copy()

@@ -36,9 +36,11 @@ void write_run_summary(const Simulation<D>& sim, const std::string& dir, const R
           ? static_cast<double>(sim.real_points()) * static_cast<double>(sim.step_index()) / state.wall_seconds
           : 0.0;
   summary["memory_bytes"] = sim.memory_bytes();
-  if (const auto* fluid = sim.fluid()) {
-    summary["fluid_points"] = fluid->points().size();
-    summary["fluid_dt"] = fluid->time_step();
+  summary["fluid_points"] = sim.fluid() ? sim.fluid()->points().size() : 0;
+  if (const auto* fluid = sim.fluid()) summary["fluid_dt"] = fluid->time_step();
+  if (const auto* crack = sim.crack_flow()) {  // the fluid carried in the cracks
+    summary["crack_cells"] = crack->cells().cells.size();
+    summary["crack_stored_volume"] = crack->stored_volume();
   }
   summary["solver"] = sim.is_static() ? "static" : "dynamic";
   if (sim.is_static()) {
