@@ -140,7 +140,7 @@ TEST(FluidInflow, SetupErrorsNameTheInflow) {
     }
     ++files;
   }
-  EXPECT_EQ(files, 4);
+  EXPECT_EQ(files, 5);
 }
 
 TEST(DamageFront, FurthestDamagedPointAlongTheDirection) {

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <optional>
 
+#include "perifrac/app/fluid_overlap.hpp"
 #include "perifrac/app/step_count.hpp"
 #include "perifrac/core/error.hpp"
 #include "perifrac/geometry/lattice.hpp"
@@ -118,6 +119,7 @@ void Simulation<D>::build_fluid() {
   // Fluid ids follow the solid ids.
   fluid_ = std::make_unique<FluidSystem<D>>(FluidSetup::from_case(spec_),
                                             static_cast<std::int64_t>(points_.owned));
+  refuse_fluid_inside_bodies<D>(spec_, *fluid_);
   WallCouplingOptions options;
   options.adami = spec_.coupling.wall_model == CouplingSpec::WallModel::adami;
   options.free_slip = spec_.coupling.free_slip;
@@ -270,6 +272,32 @@ void Simulation<D>::check_state() const {
                                        "large or the model blew up)") +
                              where);
   }
+}
+
+template <int D>
+void Simulation<D>::check_energy_growth() const {
+  double kinetic = 0, mass = 0;
+  const long n = static_cast<long>(points_.owned);
+#pragma omp parallel for schedule(static) reduction(+ : kinetic, mass)
+  for (long i = 0; i < n; ++i) {
+    if (points_.flags[i] & kRigid) continue;
+    const double m = points_.density[i] * points_.volume[i];
+    kinetic += 0.5 * m * points_.velocity[i].squaredNorm();
+    mass += m;
+  }
+  // Below the floor (every point at a millionth of a spacing per step) nothing is judged:
+  // round-off while E0 + W is still zero.
+  const double creep = 1e-6 * spec_.min_body_spacing() / dt_;
+  const double available = std::max(0.0, initial_energy_ + external_work_);
+  if (kinetic <= kEnergyGrowthLimit * available + 0.5 * mass * creep * creep) return;
+  const std::string ratio =
+      available > 0 ? fmt::format("{:.3g} x the energy it was given", kinetic / available)
+                    : std::string("more than the energy it was given");
+  throw NumericalError(step_, time_, -1,
+                       fmt::format("the solid's kinetic energy {:.4g} J is {} (initial {:.4g} J + "
+                                   "work done on it {:.4g} J): the time step is too large or the "
+                                   "model went unstable",
+                                   kinetic, ratio, initial_energy_, external_work_));
 }
 
 template <int D>

@@ -127,6 +127,13 @@ class Simulation {
   void apply_loads();
   double external_power() const;
   void check_state() const;
+  // K <= E0 + W (the energy balance, dissipation >= 0): a kinetic energy far beyond the
+  // initial energy plus the work done on the solid means the explicit scheme went unstable
+  // before any point moved a spacing in a step (a dt above the stable one: 100 x the kinetic
+  // energy and spurious fracture, once reported "completed"). Throws NumericalError.
+  void check_energy_growth() const;
+  static constexpr long kEnergyCheckEvery = 1;  // O(points): as cheap as check_state
+  static constexpr double kEnergyGrowthLimit = 10;
 
   CaseSpec spec_;
   std::vector<MaterialLaw> laws_;
@@ -156,6 +163,7 @@ class Simulation {
   long broken_halves_ = 0;
   double external_work_ = 0;
   double last_power_ = 0;
+  double initial_energy_ = 0;  // K + U + C at t = 0 (initialise)
 };
 
 }  // namespace perifrac

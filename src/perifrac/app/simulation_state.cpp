@@ -18,6 +18,7 @@ void Simulation<D>::visit_state(StateVisitor<D>& visitor) {
   entry("solid/broken_halves", broken_halves_);
   entry("solid/external_work", external_work_);
   entry("solid/last_power", last_power_);  // the trapezoidal rule's left end
+  entry("solid/initial_energy", initial_energy_);  // the energy guard's E0
   entry("solid/owned", points_.owned);
   // Every per-point array, the mirror images included (rows in memory order, each with its
   // global_id; the images' ids are negative).

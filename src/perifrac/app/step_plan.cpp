@@ -37,6 +37,7 @@ void Simulation<D>::step() {
   external_work_ += half * (last_power_ + power);
   last_power_ = power;
   check_state();
+  if (step_ % kEnergyCheckEvery == 0) check_energy_growth();
   if (fluid_) fluid_->check(step_, time_, dt_);
 }
 
@@ -91,6 +92,8 @@ void Simulation<D>::initialise() {
   boundaries_.enforce_velocity(points_);
   sync_->velocities(points_);
   last_power_ = external_power();
+  const EnergyReport start = energies();
+  initial_energy_ = start.kinetic + start.strain + start.contact;
 }
 
 // ---------------------------------------------------------------- phases
