@@ -29,7 +29,7 @@ regions:
   lid: {box: {min: [0, 0.9], max: [1, 1]}}
 bodies:
   - {name: plate, material: rock, region: {box: {min: [0, 0], max: [1, 1]}}, spacing: 0.05,
-     horizon: 4, lattice_angle: 10, lattice_origin: [0.01, 0.02]}
+     horizon: 4, lattice_angle: 10, lattice_origin: [0.01, 0.02], jitter: {amplitude: 0.2, seed: 42}}
   - {material: soft, region: {annulus: {center: [2, 0], inner_radius: 0.1, outer_radius: 0.2}},
      initial_velocity: [1, -1], initial_displacement_gradient: [[1e-3, 0], [2e-3, -1e-3]],
      initial_displacement_origin: [2, 0.5]}

@@ -14,6 +14,7 @@
 #include "perifrac/core/error.hpp"
 #include "perifrac/geometry/lattice.hpp"
 #include "perifrac/solid/body_lattice.hpp"
+#include "perifrac/solid/body_points.hpp"
 #include "perifrac/solid/bond_builder.hpp"
 #include "perifrac/neighbors/cell_grid.hpp"
 #include "perifrac/solid/crack_opening.hpp"
@@ -132,7 +133,7 @@ void Simulation<D>::build_fluid() {
       spec_.coupling.wall_sampling == CouplingSpec::WallSampling::fluid_lattice));
   held_ = std::make_unique<HeldFluidFollower<D>>(*fluid_);
   for (const BodySpec& body : spec_.bodies)
-    if (body.rigid) rigid_regions_.push_back(body.region);
+    if (body.rigid && body.region) rigid_regions_.push_back(body.region);  // a point file has none
 }
 
 template <int D>
@@ -146,37 +147,25 @@ FluidReport Simulation<D>::fluid_report() const {
 template <int D>
 void Simulation<D>::build_points() {
   std::vector<Vec3> nodes;
-  std::vector<int> node_body;
+  std::vector<double> volumes;
+  std::vector<int> node_body, node_law;
   for (std::size_t b = 0; b < spec_.bodies.size(); ++b) {
-    const BodySpec& body = spec_.bodies[b];
     const BodyLattice& own = lattice_plan_.bodies[b];
-    LatticeSpec lattice;
-    lattice.dimension = D;
-    lattice.spacing = own.spacing;
-    lattice.angle_rad = own.angle_deg * std::numbers::pi / 180.0;
-    lattice.origin = own.origin;
-    std::vector<Vec3> filled;
-    try {
-      filled = fill_region(*body.region, lattice);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(spec_.file, body.source.line, body.source.column, body.source.key + ".region",
-                       e.what());
-    }
-    if (filled.empty())
-      throw InputError(spec_.file, body.source.line, body.source.column, body.source.key + ".region",
-                       "body '" + body.name + "' holds no lattice point (region smaller than the spacing?)");
-    nodes.insert(nodes.end(), filled.begin(), filled.end());
-    node_body.insert(node_body.end(), filled.size(), static_cast<int>(b));
-    body_names_.push_back(body.name);
-    body_summaries_.push_back({body.name, static_cast<long>(filled.size()), 0, own.spacing, own.horizon});
+    const BodyPoints filled = make_body_points(spec_, b, own);
+    nodes.insert(nodes.end(), filled.position.begin(), filled.position.end());
+    volumes.insert(volumes.end(), filled.volume.begin(), filled.volume.end());
+    node_law.insert(node_law.end(), filled.law.begin(), filled.law.end());
+    node_body.insert(node_body.end(), filled.position.size(), static_cast<int>(b));
+    body_names_.push_back(spec_.bodies[b].name);
+    body_summaries_.push_back(
+        {spec_.bodies[b].name, static_cast<long>(filled.position.size()), 0, own.spacing, own.horizon});
   }
 
   const std::size_t n = nodes.size();
   points_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const BodySpec& body = spec_.bodies[node_body[i]];
-    const BodyLattice& own = lattice_plan_.bodies[node_body[i]];
-    const int law = own.law;
+    const int law = node_law[i];
     points_.global_id[i] = static_cast<std::int64_t>(i);
     points_.body[i] = node_body[i];
     points_.material[i] = law;
@@ -188,7 +177,7 @@ void Simulation<D>::build_points() {
       points_.position[i] += h * (points_.reference[i] - from3<D>(body.initial_displacement_origin));
     }
     points_.velocity[i] = body.rigid ? Vec<D>::Zero() : from3<D>(body.initial_velocity);
-    points_.volume[i] = own.cell_volume;
+    points_.volume[i] = volumes[i];
     points_.density[i] = laws_[law].density;
   }
   // Sort by cell so that families are close in memory.

@@ -71,7 +71,8 @@ WallSamples<D> sample_walls(const PointStore<D>& solid, const std::vector<BodyLa
     const BodyLattice& body = bodies[solid.body[i]];
     const LatticeFrame own{body.spacing, body.angle_deg, body.origin};
     const Index p = static_cast<Index>(i);
-    if (!resample || own == fluid) {  // the point is its own wall
+    // The point is its own wall; so is an irregular body's, which has no cells to sample.
+    if (!resample || own == fluid || body.irregular) {
       walls.parent.push_back(p);
       walls.offset.push_back(Vec<D>::Zero());
       walls.volume.push_back(solid.volume[i]);

@@ -2,8 +2,12 @@
 #include <Eigen/Geometry>  // cross()
 #include <fmt/format.h>
 
+#include <cmath>
+#include <filesystem>
+
 #include "perifrac/io/case_reader_sections.hpp"
 #include "perifrac/io/parameter_fields.hpp"
+#include "perifrac/io/point_file.hpp"
 #include "perifrac/solid/toughness_calibration.hpp"
 
 namespace perifrac::case_detail {
@@ -97,6 +101,51 @@ void read_body_lattice(const CaseContext& ctx, const MapView& m, const CaseSpec&
                        beta.error, body.material));
 }
 
+// `points: FILE`, relative to the case file's directory. Without `spacing`, the nominal
+// spacing is the one of a lattice cell of the points' mean volume.
+void read_point_body(const CaseContext& ctx, const Entry& e, const CaseSpec& spec,
+                     const std::vector<std::string>& materials, BodySpec& body) {
+  namespace fs = std::filesystem;
+  const std::string given = get_string(ctx, e);
+  const fs::path file = fs::path(ctx.file()).parent_path() / given;
+  const std::string extension = file.extension().string();
+  if (extension == ".vtu")
+    ctx.fail(e.value, e.path,
+             "VTU point files are not supported: write the points as CSV (x, y[, z], volume)");
+  if (extension != ".csv")
+    ctx.fail(e.value, e.path,
+             fmt::format("a point file is a .csv file, got '{}'", given));
+  std::error_code error;
+  if (!fs::is_regular_file(file, error))
+    ctx.fail(e.value, e.path, fmt::format("point file '{}' not found", file.string()));
+  auto points = std::make_shared<PointFile>(
+      read_point_csv(file.string(), given, spec.dimension, materials, e.path));
+  if (!body.spacing) {
+    double mean = 0;
+    for (double v : points->volume) mean += v;
+    mean /= static_cast<double>(points->volume.size());
+    body.spacing = spec.dimension == 3 ? std::cbrt(mean) : std::sqrt(mean / spec.thickness);
+  }
+  body.points = std::move(points);
+}
+
+// jitter: {amplitude: A, seed: S}, on a lattice body.
+void read_jitter(const CaseContext& ctx, const MapView& m, BodySpec& body, int dim) {
+  const auto e = m.get("jitter");
+  if (!e) return;
+  if (body.points)
+    ctx.fail(e->key, e->path, "jitter applies to a region's lattice, not to a point file");
+  const MapView j(ctx, *e);
+  const Entry amplitude = j.require("amplitude");
+  set_field(ctx, amplitude, body_params().field("jitter.amplitude"), body, dim);
+  if (!(body.jitter_amplitude < 0.5))
+    ctx.fail(amplitude.value, amplitude.path,
+             fmt::format("jitter amplitude must be in [0, 0.5) (a multiple of the spacing), "
+                         "got {}",
+                         body.jitter_amplitude));
+  set_field(ctx, j.require("seed"), body_params().field("jitter.seed"), body, dim);
+}
+
 }  // namespace
 
 void read_bodies(const CaseContext& ctx, const MapView& root, RegionReader& regions,
@@ -120,7 +169,23 @@ void read_bodies(const CaseContext& ctx, const MapView& root, RegionReader& regi
                             suggestion(body.material, materials).empty()
                                 ? fmt::format(" (materials defines: {})", join(materials, ", "))
                                 : suggestion(body.material, materials)));
-    body.region = regions.read(m.require("region"));
+    const std::vector<Entry> forms = present(m, {"region", "points"});
+    if (forms.empty())
+      ctx.fail(items[i].key, items[i].path + ".region",
+               "a body needs region (a lattice fill) or points (a point file)");
+    if (forms.size() > 1)
+      ctx.fail(forms[1].key, forms[1].path, "a body has region or points, not both");
+    if (leaf_name(forms[0].path) == "region") {
+      body.region = regions.read(forms[0]);
+    } else {
+      if (m.has("lattice_angle") || m.has("lattice_origin")) {
+        const Entry where = *m.get(m.has("lattice_angle") ? "lattice_angle" : "lattice_origin");
+        ctx.fail(where.key, where.path, "a body of a point file has no lattice to place");
+      }
+      read_field(ctx, m, params, "spacing", body, dim);
+      read_point_body(ctx, forms[0], spec, materials, body);
+    }
+    read_jitter(ctx, m, body, dim);
     read_field(ctx, m, params, "rigid", body, dim);
     read_field(ctx, m, params, "initial_velocity", body, dim);
     read_pre_strain(ctx, m, dim, body);

@@ -2,6 +2,7 @@
 // default explicit. Written by hand rather than with YAML::Emitter so that the
 // layout is stable and numbers use the shortest exact form.
 #include <fmt/format.h>
+#include <filesystem>
 
 #include <iterator>
 #include <stdexcept>
@@ -103,7 +104,15 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
   for (const BodySpec& b : spec.bodies) {
     put(out, "  - name: {}", yaml_string(b.name));
     put(out, "    material: {}", yaml_string(b.material));
-    put(out, "    region: {}", region_text(b.region, dim, "body " + b.name));
+    if (b.points)  // absolute: the resolved case is read from another folder
+      put(out, "    points: {}",
+          yaml_string(std::filesystem::absolute(b.points->resolved).lexically_normal().string()));
+    else
+      put(out, "    region: {}", region_text(b.region, dim, "body " + b.name));
+    if (b.jitter_amplitude > 0 || b.jitter_seed != 0)
+      put(out, "    jitter: {{amplitude: {}, seed: {}}}",
+          field_value(body_params().field("jitter.amplitude"), b, dim),
+          field_value(body_params().field("jitter.seed"), b, dim));
     put(out, "    {}", line(body_params(), "rigid", b));
     put(out, "    {}", line(body_params(), "initial_velocity", b));
     for (const char* key : {"spacing", "horizon", "lattice_angle", "lattice_origin"})

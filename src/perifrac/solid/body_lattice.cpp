@@ -13,7 +13,7 @@ std::vector<BondBuildOptions> LatticePlan::bond_options(bool partial_volumes) co
     options.horizon = body.horizon;
     options.spacing = body.spacing;
     options.lattice_angle_rad = body.angle_deg * std::numbers::pi / 180.0;
-    options.partial_volumes = partial_volumes;
+    options.partial_volumes = partial_volumes && !body.irregular;  // no cells to cut
     out.push_back(options);
   }
   return out;
@@ -21,10 +21,10 @@ std::vector<BondBuildOptions> LatticePlan::bond_options(bool partial_volumes) co
 
 double LatticePlan::widest_reach(int dimension, bool partial_volumes) const {
   double reach = 0;
-  for (const BodyLattice& body : bodies)
-    reach = std::max(reach, body.horizon + (partial_volumes ? 0.5 * body.spacing *
-                                                                  std::sqrt(double(dimension))
-                                                            : 0.0));
+  for (const BodyLattice& body : bodies) {
+    const bool cells = partial_volumes && !body.irregular;
+    reach = std::max(reach, body.horizon + (cells ? 0.5 * body.spacing * std::sqrt(double(dimension)) : 0.0));
+  }
   return reach;
 }
 
@@ -68,16 +68,22 @@ LatticePlan plan_lattices(const CaseSpec& spec) {
     lattice.origin = spec.body_lattice_origin(b);
     lattice.cell_volume = D == 3 ? std::pow(lattice.spacing, 3)
                                  : lattice.spacing * lattice.spacing * spec.thickness;
-    const int material = material_index.at(body.material);
-    const LawKey key{material, lattice.horizon, lattice.horizon_factor, lattice.angle_deg};
-    int law = -1;
-    for (std::size_t k = 0; k < keys.size(); ++k)
-      if (keys[k] == key) law = static_cast<int>(k);
-    if (law < 0)  // the material at this body's lattice: a law of its own, named for the body
-      law = add_law(spec.materials.at(body.material), material, lattice.horizon,
-                    lattice.horizon_factor, lattice.angle_deg,
-                    body.material + " (body " + body.name + ")");
-    lattice.law = law;
+    lattice.irregular = body.irregular();
+    // Irregular points keep the regular lattice's toughness ratio at the same horizon
+    // factor and angle (docs/case-file.md, "Irregular bodies").
+    auto law_of = [&](const std::string& name) {
+      const int material = material_index.at(name);
+      const LawKey key{material, lattice.horizon, lattice.horizon_factor, lattice.angle_deg};
+      for (std::size_t k = 0; k < keys.size(); ++k)
+        if (keys[k] == key) return static_cast<int>(k);
+      // The material at this body's lattice: a law of its own, named for the body.
+      return add_law(spec.materials.at(name), material, lattice.horizon, lattice.horizon_factor,
+                     lattice.angle_deg, name + " (body " + body.name + ")");
+    };
+    lattice.law = law_of(body.material);
+    if (body.points)
+      for (const std::string& name : body.points->material_names)
+        lattice.point_laws[name] = law_of(name);
     plan.bodies.push_back(lattice);
   }
   return plan;

@@ -6,6 +6,7 @@
 // lattice calibration of s_c), so a material used at two horizons has two laws. Laws
 // [0, materials) are the materials at the case's discretization, in the materials' order:
 // a case on one lattice numbers its laws as it numbers its materials, as before.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,11 @@ struct BodyLattice {
   Vec3 origin = Vec3::Zero();
   double cell_volume = 0;     // dx^3, or dx^2 x thickness in 2D [m^3]
   int law = 0;                // index into LatticePlan::laws
+  // Points from a file or jittered (docs/case-file.md, "Irregular bodies"): no lattice
+  // cells, so no partial volumes and no wall samples; a point file's volumes are its own.
+  bool irregular = false;
+  // The law of every material a point file names, at this body's horizon.
+  std::map<std::string, int> point_laws;
 };
 
 struct LatticePlan {

@@ -5,6 +5,7 @@
 // point back into the file.
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -76,6 +77,19 @@ struct MaterialSpec {
   SourceRef source;
 };
 
+// The points of a body read from a point file (docs/case-file.md, "Point files"): each
+// point's reference position, volume and material, in the file's order.
+struct PointFile {
+  std::string path;      // as the case gives it (relative to the case file's directory)
+  std::string resolved;  // the file that was read
+  std::vector<Vec3> position;
+  std::vector<double> volume;  // [m^3]; in 2D the thickness included
+  // Per point: an index into material_names, or -1 for the body's material. Empty when
+  // the file has no material column.
+  std::vector<int> material;
+  std::vector<std::string> material_names;
+};
+
 struct BodySpec {
   std::string name;
   std::string material;  // key into CaseSpec::materials
@@ -92,6 +106,15 @@ struct BodySpec {
   std::optional<double> horizon_factor;
   std::optional<double> lattice_angle_deg;
   std::optional<Vec3> lattice_origin;
+  // Irregular discretisations (issue 18, part 5): the points of a file instead of a
+  // region's lattice fill (shared: a spec is copied, the points are not), or the lattice
+  // fill with each point moved by a seeded uniform offset of up to jitter_amplitude x
+  // spacing per axis (0: none).
+  std::shared_ptr<const PointFile> points;
+  double jitter_amplitude = 0;
+  long jitter_seed = 0;
+  // Points not on a lattice: no partial volumes, no wall samples (docs/case-file.md).
+  bool irregular() const { return points != nullptr || jitter_amplitude > 0; }
   SourceRef source;
 };
 

@@ -1,0 +1,7 @@
+# expect: not_a_number.csv 3 bodies.0.points
+dimension: 2
+thickness: 0.01
+discretization: {spacing: 0.01}
+materials: {m: {density: 1000, youngs_modulus: 1e6, poisson_ratio: 0.25}}
+bodies: [{material: m, points: not_a_number.csv}]
+time: {steps: 1}

@@ -1,0 +1,7 @@
+# expect: short_row.csv 2 bodies.0.points
+dimension: 2
+thickness: 0.01
+discretization: {spacing: 0.01}
+materials: {m: {density: 1000, youngs_modulus: 1e6, poisson_ratio: 0.25}}
+bodies: [{material: m, points: short_row.csv}]
+time: {steps: 1}
