@@ -1,9 +1,9 @@
 // Patch tests on a jittered lattice (issue 18, part 5): a homogeneous deformation
 // y = X + H (X - c) of a block whose points moved by up to A dx from the lattice. The
-// families lose the lattice's point symmetry (their first moment sum_j omega xi_ij V_j no
-// longer vanishes), so the interior force of LPS is no longer zero, and neither is the
-// correspondence model's: its F and P are exact on any family, but its force
-// f_i = P sum_j omega V_j (K_i^-1 + K_j^-1) xi_ij is zero only where that moment is. The
+// families lose the lattice's point symmetry (sum_j omega xi_ij V_j = 0, equal shape
+// tensors), which is what cancels the interior force of LPS, and also the correspondence
+// model's: its F and P are exact on any family, but its force under a uniform P,
+// f_i = P sum_j omega V_j (K_i^-1 + K_j^-1) xi_ij, is zero by that symmetry only. The
 // numbers are in docs/validation.md ("Solid patch tests").
 #include <gtest/gtest.h>
 
