@@ -26,9 +26,18 @@ int check_dimension(const CaseSpec& spec) {
   fmt::print("spacing {:.6g} m, horizon {:.6g} m ({} x spacing)\n", spec.spacing, spec.horizon(),
              spec.horizon_factor);
   // Each body and the fluid at its own lattice (issue 18).
-  for (const auto& body : sim.body_summaries())
-    fmt::print("body {:<16} {:>10} points {:>12} bonds   spacing {:.6g} m, horizon {:.6g} m\n",
-               body.name, body.points, body.bonds, body.spacing, body.horizon);
+  for (std::size_t b = 0; b < sim.body_summaries().size(); ++b) {
+    const auto& body = sim.body_summaries()[b];
+    const BodySpec& given = spec.bodies[b];
+    // Irregular bodies (docs/case-file.md): where their points come from.
+    const std::string irregular =
+        given.points ? fmt::format(", points of {}", given.points->path)
+        : given.jitter_amplitude > 0
+            ? fmt::format(", jitter {:.6g} x spacing (seed {})", given.jitter_amplitude, given.jitter_seed)
+            : std::string();
+    fmt::print("body {:<16} {:>10} points {:>12} bonds   spacing {:.6g} m, horizon {:.6g} m{}\n",
+               body.name, body.points, body.bonds, body.spacing, body.horizon, irregular);
+  }
   fmt::print("total            {:>10} points {:>12} bonds\n", sim.real_points(), sim.bond_pairs());
   if (const auto* fluid = sim.fluid()) {
     for (std::size_t f = 0; f < spec.fluids.size(); ++f)

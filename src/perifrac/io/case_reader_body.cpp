@@ -2,6 +2,7 @@
 #include <Eigen/Geometry>  // cross()
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -121,9 +122,14 @@ void read_point_body(const CaseContext& ctx, const Entry& e, const CaseSpec& spe
   auto points = std::make_shared<PointFile>(
       read_point_csv(file.string(), given, spec.dimension, materials, e.path));
   if (!body.spacing) {
-    double mean = 0;
-    for (double v : points->volume) mean += v;
-    mean /= static_cast<double>(points->volume.size());
+    // Equal volumes (a lattice written out) give that volume exactly, not a rounded sum / n.
+    const auto [least, most] = std::minmax_element(points->volume.begin(), points->volume.end());
+    double mean = *least;
+    if (*least != *most) {
+      mean = 0;
+      for (double v : points->volume) mean += v;
+      mean /= static_cast<double>(points->volume.size());
+    }
     body.spacing = spec.dimension == 3 ? std::cbrt(mean) : std::sqrt(mean / spec.thickness);
   }
   body.points = std::move(points);
