@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <fstream>
 #include <map>
 
@@ -88,6 +89,35 @@ TEST(PointBodies, LatticeBodyReadsBackFromItsPoints) {
   ASSERT_TRUE(back.bodies[0].points);
   EXPECT_EQ(back.bodies[0].points->position, spec.bodies[0].points->position);
   EXPECT_EQ(back.bodies[0].spacing, spec.bodies[0].spacing);
+}
+
+// 3D: the columns in another order; the spacing is cbrt of the mean volume.
+TEST(PointBodies, ThreeDimensionalPointFile) {
+  TempDir dir;
+  const std::string lattice_case = R"(dimension: 3
+discretization: {spacing: 0.02, partial_volumes: false}
+materials: {m: {density: 1000, youngs_modulus: 1e6, poisson_ratio: 0.25}}
+bodies: [{material: m, region: {box: {min: [0, 0, 0], max: [0.2, 0.12, 0.1]}}}]
+time: {steps: 1}
+)";
+  Simulation<3> lattice(read_case_text(lattice_case, (dir / "lattice.yaml").string()));
+  const PointStore<3>& a = lattice.points();
+  {
+    std::ofstream out(dir / "block.csv");
+    out << "volume,z,x,y\n";
+    for (std::size_t i = 0; i < a.owned; ++i)
+      out << fmt::format("{},{},{},{}\n", a.volume[i], a.reference[i][2], a.reference[i][0], a.reference[i][1]);
+  }
+  std::string text = lattice_case;
+  text.replace(text.find("region: {box: {min: [0, 0, 0], max: [0.2, 0.12, 0.1]}}"),
+               std::string("region: {box: {min: [0, 0, 0], max: [0.2, 0.12, 0.1]}}").size(), "points: block.csv");
+  const CaseSpec spec = read_case_text(text, (dir / "points.yaml").string());
+  EXPECT_EQ(*spec.bodies[0].spacing, std::cbrt(a.volume[0]));
+  EXPECT_NEAR(*spec.bodies[0].spacing, 0.02, 1e-15);
+  Simulation<3> points(spec);
+  ASSERT_EQ(points.points().size(), a.size());
+  EXPECT_EQ(points.bond_pairs(), lattice.bond_pairs());
+  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(points.points().reference[i], a.reference[i]) << i;
 }
 
 // A material column overrides the body's material point by point, each at the body's horizon.
