@@ -187,7 +187,8 @@ time: {steps: 1}
   ASSERT_TRUE(plan.bodies[0].irregular);
   EXPECT_FALSE(plan.bond_options(true)[0].partial_volumes);
   const LatticeFrame fluid{0.01, 0, Vec3::Zero()};
-  const WallSamples<2> walls = sample_walls<2>(sim.points(), plan.bodies, fluid, 1.0, true);
+  const std::vector<RegionPtr> regions = {sim.spec().bodies[0].region};
+  const WallSamples<2> walls = sample_walls<2>(sim.points(), plan.bodies, regions, fluid, 1.0, true);
   EXPECT_FALSE(walls.resampled);
   EXPECT_EQ(walls.size(), sim.points().size());
 }
