@@ -131,6 +131,42 @@ class Reader {
 
 }  // namespace
 
+namespace {
+
+// YAML aliases share nodes, so a few lines can stand for a tree of billions (an alias bomb):
+// the readers would walk every path. A case file holds thousands of nodes; the expanded tree
+// of each top-level key is counted up to a budget and refused beyond it.
+constexpr long kMaxCaseNodes = 1000000;
+
+long count_nodes(const YAML::Node& node, long budget) {
+  long count = 1;
+  if (node.IsSequence() || node.IsMap())
+    for (const auto& item : node) {
+      if (count > budget) break;
+      if (node.IsMap()) {
+        count += count_nodes(item.first, budget - count);
+        count += count_nodes(item.second, budget - count);
+      } else {
+        count += count_nodes(item, budget - count);
+      }
+    }
+  return count;
+}
+
+void limit_tree_size(const case_detail::CaseContext& ctx, const YAML::Node& root) {
+  long total = 0;
+  for (const auto& entry : root) {
+    total += count_nodes(entry.second, kMaxCaseNodes - total);
+    if (total > kMaxCaseNodes)
+      ctx.fail(entry.first, entry.first.Scalar(),
+               fmt::format("the case expands to more than {} YAML nodes (aliases of aliases?); "
+                           "a case file holds thousands",
+                           kMaxCaseNodes));
+  }
+}
+
+}  // namespace
+
 CaseSpec read_case_text(const std::string& text, const std::string& name,
                         const std::vector<std::string>& overrides,
                         const std::vector<std::string>& unsets) {
@@ -151,6 +187,7 @@ CaseSpec read_case_text(const std::string& text, const std::string& name,
   for (const std::string& assignment : overrides) apply_override(ctx, root, assignment);
   const Entry top{root, root, ""};
   try {
+    limit_tree_size(ctx, root);
     check_tree(ctx, top);
     return Reader(ctx, top).read();
   } catch (const YAML::Exception& ex) {
