@@ -140,7 +140,7 @@ TEST(FluidInflow, SetupErrorsNameTheInflow) {
     }
     ++files;
   }
-  EXPECT_EQ(files, 5);
+  EXPECT_EQ(files, 6);
 }
 
 TEST(DamageFront, FurthestDamagedPointAlongTheDirection) {

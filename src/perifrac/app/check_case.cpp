@@ -9,6 +9,7 @@
 #include "perifrac/app/exit_codes.hpp"
 #include "perifrac/app/fracture_report.hpp"
 #include "perifrac/app/frame_output.hpp"
+#include "perifrac/app/memory_estimate.hpp"
 #include "perifrac/app/simulation.hpp"
 
 namespace perifrac {
@@ -63,6 +64,10 @@ int check_dimension(const CaseSpec& spec) {
     fmt::print("contact: distance {:.6g} m, skin {:.6g} m, stiffness {} x micromodulus, self-contact {}\n",
                contact->parameters().distance, contact->parameters().skin, spec.contact.stiffness,
                spec.contact.self_contact ? "on" : "off");
+  const MemoryEstimate before = estimate_memory(spec, sim.lattice_plan());
+  fmt::print("peak memory estimated before building {:.1f} MiB (bounding boxes filled: at most {:.0f} "
+             "points), available {:.1f} MiB\n",
+             before.bytes / 1048576.0, before.points, static_cast<double>(available_memory()) / 1048576.0);
   fmt::print("estimated memory {:.1f} MiB ({:.0f} bytes per point)\n",
              static_cast<double>(sim.memory_bytes()) / (1024.0 * 1024.0),
              static_cast<double>(sim.memory_bytes()) / std::max<double>(1, static_cast<double>(sim.points().size())));

@@ -7,6 +7,7 @@
 #include <omp.h>
 
 #include <exception>
+#include <new>
 
 #include "perifrac/app/commands.hpp"
 #include "perifrac/core/error.hpp"
@@ -35,6 +36,10 @@ inline int with_exit_codes(Body&& body) {
   } catch (const NumericalError& error) {
     fmt::print(stderr, "perifrac: error: {}\n", error.what());
     return kExitNumerical;
+  } catch (const std::bad_alloc&) {  // the estimate (app/memory_estimate) passed, the machine did not
+    fmt::print(stderr, "perifrac: error: out of memory: the case needs more memory than this "
+                       "machine could give (perifrac check prints the estimate)\n");
+    return kExitBadInput;
   } catch (const std::exception& error) {
     fmt::print(stderr, "perifrac: error: {}\n", error.what());
     return kExitInternal;

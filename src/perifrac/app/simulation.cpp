@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "perifrac/app/fluid_overlap.hpp"
+#include "perifrac/app/memory_estimate.hpp"
 #include "perifrac/app/step_count.hpp"
 #include "perifrac/core/error.hpp"
 #include "perifrac/geometry/lattice.hpp"
@@ -48,6 +49,7 @@ double crack_flow_spacing(const CaseSpec& spec) {
 template <int D>
 Simulation<D>::Simulation(const CaseSpec& spec) : spec_(spec), solid_(laws_, D) {
   lattice_plan_ = plan_lattices(spec_);
+  refuse_oversized_case(spec_, lattice_plan_);  // before anything large is allocated
   laws_ = std::move(lattice_plan_.laws);  // solid_ holds laws_; the plan keeps the rest
   lattice_plan_.laws.clear();
   build_points();
