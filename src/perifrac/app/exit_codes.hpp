@@ -1,7 +1,8 @@
 #pragma once
 // The exit codes of the commands (commands.hpp, docs/output.md): reads the case and runs
-// `body` on it, mapping bad input to 2 (the reader's message, FILE:LINE: first, on stderr),
-// a numerical failure to 3 and anything else to 1; `body` returns 0, 4 for a static solve
+// `body` on it, mapping bad input (and a failed allocation: a case too large) to 2 (the
+// reader's message, FILE:LINE: first, on stderr), a numerical failure to 3 and anything else
+// to 1; `body` returns 0, 4 for a static solve
 // that did not converge, or 5 for a run stopped by SIGTERM or SIGINT.
 #include <fmt/format.h>
 #include <omp.h>
@@ -16,8 +17,8 @@
 namespace perifrac {
 
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitInternal = 1;      // anything unforeseen (a failed write, memory)
-inline constexpr int kExitBadInput = 2;      // the case, the options or the output folder
+inline constexpr int kExitInternal = 1;      // anything unforeseen (a failed write)
+inline constexpr int kExitBadInput = 2;      // the case, the options, the output folder, memory
 inline constexpr int kExitNumerical = 3;     // NumericalError: the state went unstable
 inline constexpr int kExitNotConverged = 4;  // static: max_iterations above the tolerance
 // SIGTERM or SIGINT: the current step finished, output and summary.json ("interrupted")
