@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "perifrac/app/simulation.hpp"
+#include "contact_support.hpp"
 #include "perifrac/contact/contact_forces.hpp"
 #include "perifrac/core/error.hpp"
 #include "perifrac/io/case_reader.hpp"
@@ -19,35 +20,11 @@
 namespace perifrac {
 namespace {
 
-constexpr double kVolume = 1e-9;
-
 // The contact members are the store's owned points [0, owned).
 template <int D>
 PointStore<D>& owning(PointStore<D>& points, std::size_t owned) {
   points.owned = owned;
   return points;
-}
-
-template <int D>
-PointStore<D> make_points(const std::vector<Vec<D>>& at, const std::vector<int>& body) {
-  PointStore<D> p;
-  p.resize(at.size());
-  for (std::size_t i = 0; i < at.size(); ++i) {
-    p.global_id[i] = static_cast<std::int64_t>(i);
-    p.body[i] = body[i];
-    p.material[i] = 0;
-    p.reference[i] = at[i];
-    p.position[i] = at[i];
-    p.volume[i] = kVolume;
-    p.density[i] = 1000;
-  }
-  return p;
-}
-
-BondFamilies no_bonds(std::size_t n) {
-  BondFamilies b;
-  b.offset.assign(n + 1, 0);
-  return b;
 }
 
 // Bonds i-j (both halves), intact.

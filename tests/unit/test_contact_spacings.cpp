@@ -4,34 +4,18 @@
 
 #include <random>
 
+#include "contact_support.hpp"
 #include "perifrac/contact/contact_forces.hpp"
 
 namespace perifrac {
 namespace {
 
-constexpr double kVolume = 1e-9;
-
+// Body 1 takes law 1; every point is a contact member.
 template <int D>
-PointStore<D> make_points(const std::vector<Vec<D>>& at, const std::vector<int>& body) {
-  PointStore<D> p;
-  p.resize(at.size());
-  for (std::size_t i = 0; i < at.size(); ++i) {
-    p.global_id[i] = static_cast<std::int64_t>(i);
-    p.body[i] = body[i];
-    p.material[i] = body[i] == 1 ? 1 : 0;
-    p.reference[i] = at[i];
-    p.position[i] = at[i];
-    p.volume[i] = kVolume;
-    p.density[i] = 1000;
-  }
-  p.owned = at.size();
+PointStore<D> two_laws(PointStore<D> p) {
+  for (std::size_t i = 0; i < p.size(); ++i) p.material[i] = p.body[i] == 1 ? 1 : 0;
+  p.owned = p.size();
   return p;
-}
-
-BondFamilies no_bonds(std::size_t n) {
-  BondFamilies b;
-  b.offset.assign(n + 1, 0);
-  return b;
 }
 
 ContactParameters params() {
@@ -46,7 +30,7 @@ TEST(Contact, PairOfTwoSpacingsTakesTheMeansAndKeepsMomentum) {
   const std::vector<ContactLaw> two = {{3.0, 0.9, 3.0}, {11.0, 0.45, 1.5}};
   {
     const double r = 0.6;  // inside d_ij = 0.675
-    PointStore<2> p = make_points<2>({Vec<2>(0, 0), Vec<2>(r, 0)}, {0, 1});
+    PointStore<2> p = two_laws(make_points<2>({Vec<2>(0, 0), Vec<2>(r, 0)}, {0, 1}));
     p.volume[1] = kVolume / 4;
     const BondFamilies bonds = no_bonds(2);
     ContactForces<2> contact(params(), two, p);
@@ -59,7 +43,7 @@ TEST(Contact, PairOfTwoSpacingsTakesTheMeansAndKeepsMomentum) {
     EXPECT_NEAR(contact.energy(p, bonds), u, 1e-14 * u);
   }
   {  // 0.7 lies outside d_ij = 0.675 although within the coarse body's d = 0.9
-    PointStore<2> p = make_points<2>({Vec<2>(0, 0), Vec<2>(0.7, 0)}, {0, 1});
+    PointStore<2> p = two_laws(make_points<2>({Vec<2>(0, 0), Vec<2>(0.7, 0)}, {0, 1}));
     const BondFamilies bonds = no_bonds(2);
     ContactForces<2> contact(params(), two, p);
     contact.add_forces(p, bonds);
@@ -73,7 +57,7 @@ TEST(Contact, PairOfTwoSpacingsTakesTheMeansAndKeepsMomentum) {
     at.emplace_back(u(rng), u(rng), u(rng));
     body.push_back(i % 2);
   }
-  PointStore<3> p = make_points<3>(at, body);
+  PointStore<3> p = two_laws(make_points<3>(at, body));
   for (std::size_t i = 0; i < at.size(); ++i)
     if (body[i] == 1) p.volume[i] = kVolume / 8;
   const BondFamilies bonds = no_bonds(at.size());

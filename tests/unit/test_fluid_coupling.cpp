@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "coupled_momentum_support.hpp"
 #include "perifrac/app/simulation.hpp"
 #include "perifrac/core/error.hpp"
 #include "perifrac/io/case_reader.hpp"
@@ -72,26 +73,11 @@ coupling: {wall_model: )") + model + R"(}
 time: {steps: 100}
 )";
     Simulation<2> sim(read_case_text(text, "push.yaml"));
-    // Sum of V f over the solid: the reaction (the bond forces sum to zero).
-    auto solid_force = [&sim] {
-      Vec<2> f = Vec<2>::Zero();
-      for (std::size_t i = 0; i < sim.real_points(); ++i) f += sim.points().volume[i] * sim.points().force[i];
-      return f;
-    };
-    sim.initialise();
-    const Vec<2> f0 = solid_force();
-    for (long s = 0; s < sim.total_steps(); ++s) sim.step();
-    Vec<2> pf = Vec<2>::Zero(), ps = Vec<2>::Zero();
-    const auto& f = sim.fluid()->points();
-    for (std::size_t i = 0; i < f.size(); ++i) pf += f.mass[i] * f.velocity[i];
-    const auto& s = sim.points();
-    for (std::size_t i = 0; i < sim.real_points(); ++i) ps += s.density[i] * s.volume[i] * s.velocity[i];
+    const MomentumBalance m = run_and_balance_momentum(sim);
     SCOPED_TRACE(model);
-    EXPECT_GT(ps[0], 1e-4);  // the block was pushed
-    // The solid (leapfrog) has had dt sum F^k - dt/2 F^0 + dt/2 F^n of the pair forces,
-    // the fluid (symplectic Euler) dt sum F^k: correct for the half kicks.
-    const Vec<2> balance = pf + ps - 0.5 * sim.dt() * (solid_force() - f0);
-    EXPECT_LT(balance.norm(), 1e-9 * ps.norm()) << "pf " << pf.transpose() << " ps " << ps.transpose();
+    EXPECT_GT(m.solid[0], 1e-4);  // the block was pushed
+    EXPECT_LT(m.balance.norm(), 1e-9 * m.solid.norm())
+        << "pf " << m.fluid.transpose() << " ps " << m.solid.transpose();
   }
 }
 

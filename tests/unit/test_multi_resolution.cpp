@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "coupled_momentum_support.hpp"
 #include "perifrac/app/simulation.hpp"
 #include "perifrac/io/case_reader.hpp"
 
@@ -96,24 +97,10 @@ TEST(MultiResolution, ReactionConservesMomentumAcrossSpacings) {
       SCOPED_TRACE(std::string(sampling) + " " + std::to_string(spacing));
       Simulation<2> sim(read_case_text(push_case(spacing, sampling), "push.yaml",
                                        {"bodies.0.region={box: {min: [0.1, 0], max: [0.16, 0.105]}}"}));
-      auto solid_force = [&sim] {
-        Vec<2> f = Vec<2>::Zero();
-        for (std::size_t i = 0; i < sim.real_points(); ++i) f += sim.points().volume[i] * sim.points().force[i];
-        return f;
-      };
-      sim.initialise();
-      const Vec<2> f0 = solid_force();
-      for (long s = 0; s < sim.total_steps(); ++s) sim.step();
-      Vec<2> pf = Vec<2>::Zero(), ps = Vec<2>::Zero();
-      const auto& f = sim.fluid()->points();
-      for (std::size_t i = 0; i < f.size(); ++i) pf += f.mass[i] * f.velocity[i];
-      const auto& p = sim.points();
-      for (std::size_t i = 0; i < sim.real_points(); ++i) ps += p.density[i] * p.volume[i] * p.velocity[i];
-      EXPECT_GT(ps[0], 1e-4);  // the block was pushed
-      // Leapfrog solid against symplectic-Euler fluid: correct for the half kicks
-      // (test_fluid_coupling.cpp, ReactionConservesMomentum).
-      const Vec<2> balance = pf + ps - 0.5 * sim.dt() * (solid_force() - f0);
-      EXPECT_LT(balance.norm(), 1e-9 * ps.norm()) << "pf " << pf.transpose() << " ps " << ps.transpose();
+      const MomentumBalance m = run_and_balance_momentum(sim);
+      EXPECT_GT(m.solid[0], 1e-4);  // the block was pushed
+      EXPECT_LT(m.balance.norm(), 1e-9 * m.solid.norm())
+          << "pf " << m.fluid.transpose() << " ps " << m.solid.transpose();
     }
 }
 

@@ -19,13 +19,11 @@ namespace {
 constexpr double kBytesPerPoint = 500;
 constexpr double kBytesPerBondHalf = 17;
 
-double points_in_bounds(const BodySpec& body, const BodyLattice& lattice, int dimension,
-                        double thickness) {
+double points_in_bounds(const BodySpec& body, const BodyLattice& lattice, int dimension) {
   Vec3 lower, upper;
   if (!body.region || !body.region->bounds(lower, upper, dimension)) return 0;
   double cells = 1;
   for (int d = 0; d < dimension; ++d) cells *= std::floor((upper[d] - lower[d]) / lattice.spacing) + 2;
-  (void)thickness;
   return cells;
 }
 
@@ -35,7 +33,7 @@ MemoryEstimate estimate_memory(const CaseSpec& spec, const LatticePlan& plan) {
   MemoryEstimate e;
   const int D = spec.dimension;
   for (std::size_t b = 0; b < spec.bodies.size() && b < plan.bodies.size(); ++b) {
-    const double n = points_in_bounds(spec.bodies[b], plan.bodies[b], D, spec.thickness);
+    const double n = points_in_bounds(spec.bodies[b], plan.bodies[b], D);
     const double m = plan.bodies[b].horizon_factor + 0.5 * std::sqrt(double(D));  // partial volumes
     const double family = D == 3 ? 4.0 / 3.0 * std::numbers::pi * m * m * m : std::numbers::pi * m * m;
     e.points += n;
@@ -63,7 +61,7 @@ void refuse_oversized_case(const CaseSpec& spec, const LatticePlan& plan) {
   std::size_t largest = 0;
   double most = -1;
   for (std::size_t b = 0; b < spec.bodies.size() && b < plan.bodies.size(); ++b) {
-    const double n = points_in_bounds(spec.bodies[b], plan.bodies[b], spec.dimension, spec.thickness);
+    const double n = points_in_bounds(spec.bodies[b], plan.bodies[b], spec.dimension);
     if (n > most) most = n, largest = b;
   }
   const SourceRef& where = spec.bodies[largest].source;

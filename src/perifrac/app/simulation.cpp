@@ -231,14 +231,14 @@ void Simulation<D>::check_state() const {
   // A point that is not finite, or that moved more than a spacing in one step,
   // means the explicit scheme has gone unstable.
   const long n = static_cast<long>(points_.size());
-  const std::vector<double> spacing = lattice_plan().spacings();
+  const std::vector<BodyLattice>& lattices = lattice_plan_.bodies;
   long bad = -1;
   int cause = 0;
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     const double speed2 = points_.velocity[i].squaredNorm();
     const bool nan = !std::isfinite(speed2) || !std::isfinite(points_.position[i].squaredNorm());
-    const double limit = spacing[points_.body[i]] / dt_;
+    const double limit = lattices[points_.body[i]].spacing / dt_;
     if (nan || speed2 > limit * limit) {
 #pragma omp critical
       if (bad < 0 || i < bad) {

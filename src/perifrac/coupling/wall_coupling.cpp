@@ -39,14 +39,6 @@ void WallCoupling<D>::set_mirror_roots(const std::vector<std::pair<Index, Index>
 
 template <int D>
 void WallCoupling<D>::gather_walls(const PointStore<D>& solid) {
-  if (samples_.size() == 0 && solid.size() > 0) {  // not given: every point its own wall
-    samples_.parent.resize(solid.size());
-    samples_.offset.assign(solid.size(), Vec<D>::Zero());
-    samples_.rest.assign(solid.size(), dx_);
-    samples_.volume.assign(solid.volume.begin(), solid.volume.end());
-    for (std::size_t i = 0; i < solid.size(); ++i) samples_.parent[i] = static_cast<Index>(i);
-    samples_.real_count = solid.owned;
-  }
   const long n = static_cast<long>(samples_.size());
   wall_y_.resize(n);
   wall_intact_.resize(n);

@@ -36,8 +36,7 @@ class WallCoupling {
   // root's.
   void set_mirror_roots(const std::vector<std::pair<Index, Index>>& roots);
   // The wall points (wall_sampling.hpp), from the solid's points and their lattices; to be
-  // given before the first phase and again whenever the solid store changes. Not given:
-  // every solid point is its own wall at the fluid's spacing.
+  // given before the first phase and again whenever the solid store changes.
   void set_walls(WallSamples<D> samples) {
     samples_ = std::move(samples);
     walls_.invalidate();

@@ -28,12 +28,6 @@ double LatticePlan::widest_reach(int dimension, bool partial_volumes) const {
   return reach;
 }
 
-std::vector<double> LatticePlan::spacings() const {
-  std::vector<double> out;
-  for (const BodyLattice& body : bodies) out.push_back(body.spacing);
-  return out;
-}
-
 LatticePlan plan_lattices(const CaseSpec& spec) {
   const int D = spec.dimension;
   LatticePlan plan;

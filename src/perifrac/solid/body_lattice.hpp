@@ -39,8 +39,6 @@ struct LatticePlan {
   std::vector<BondBuildOptions> bond_options(bool partial_volumes) const;
   // The widest horizon (plus the partial-volume reach of its cells) over every body.
   double widest_reach(int dimension, bool partial_volumes) const;
-  // Spacing of each body, in body order.
-  std::vector<double> spacings() const;
 };
 
 // Throws std::invalid_argument where make_material_law does (the reader refuses such a
