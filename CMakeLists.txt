@@ -13,6 +13,9 @@ option(PERIFRAC_WERROR "Treat compiler warnings as errors" OFF)
 option(PERIFRAC_NATIVE "Optimise for the build machine (-march=native)" ON)
 option(PERIFRAC_TESTS "Build the test suite" ON)
 option(PERIFRAC_BENCH "Build the micro-benchmarks" OFF)
+# Distributed runs (comm/, sync/partition): on where Open MPI and Zoltan are installed
+# (scripts/install-deps.sh installs them); without them the build is one rank.
+option(PERIFRAC_MPI "Build with MPI and Zoltan when they are found" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -23,6 +26,20 @@ find_package(OpenMP REQUIRED)
 # Checkpoints (io/checkpoint_file): the serial C library; the MPI issue switches to the
 # parallel one (HDF5_PREFER_PARALLEL).
 find_package(HDF5 REQUIRED COMPONENTS C)
+set(PERIFRAC_HAVE_MPI OFF)
+if(PERIFRAC_MPI)
+  find_package(MPI COMPONENTS C CXX)
+  # The library and header, not Debian's ZoltanConfig.cmake: its targets name the
+  # unversioned Scotch libraries, which only the -dev packages of Scotch provide.
+  find_path(ZOLTAN_INCLUDE_DIR zoltan.h PATH_SUFFIXES trilinos)
+  find_library(ZOLTAN_LIBRARY trilinos_zoltan)
+  if(MPI_FOUND AND ZOLTAN_INCLUDE_DIR AND ZOLTAN_LIBRARY)
+    set(PERIFRAC_HAVE_MPI ON)
+  else()
+    message(STATUS "perifrac: MPI or Zoltan not found: a one-rank build")
+  endif()
+endif()
+message(STATUS "perifrac: distributed runs (MPI + Zoltan): ${PERIFRAC_HAVE_MPI}")
 
 set(PERIFRAC_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(PERIFRAC_WERROR)
@@ -40,6 +57,11 @@ if(PERIFRAC_NATIVE)
   target_compile_options(perifrac_lib PUBLIC -march=native)
 endif()
 target_compile_definitions(perifrac_lib PUBLIC PERIFRAC_VERSION="${PROJECT_VERSION}")
+if(PERIFRAC_HAVE_MPI)
+  target_compile_definitions(perifrac_lib PUBLIC PERIFRAC_MPI)
+  target_include_directories(perifrac_lib SYSTEM PRIVATE ${ZOLTAN_INCLUDE_DIR})
+  target_link_libraries(perifrac_lib PUBLIC MPI::MPI_CXX ${ZOLTAN_LIBRARY})
+endif()
 
 add_executable(perifrac src/perifrac/app/main.cpp)
 target_link_libraries(perifrac PRIVATE perifrac_lib CLI11::CLI11)

@@ -73,3 +73,23 @@ foreach(example ${PERIFRAC_EXAMPLES})
   set_tests_properties(example_check_${example} example_run_${example}
                        PROPERTIES LABELS examples ENVIRONMENT OMP_NUM_THREADS=1)
 endforeach()
+
+# Distributed runs (issue 21): bit-identical to one rank at 2, 3 and 4 ranks (oversubscribed
+# on this 2-core machine: correctness, not speed), and refusals of what is not distributed.
+find_program(PERIFRAC_MPIRUN mpirun)
+if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
+  set(rank_identity ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_identity.py)
+  add_test(NAME mpi_identity_plate_crack
+           COMMAND /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac>
+                   ${CMAKE_SOURCE_DIR}/examples/plate_tension.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_plate 2,3,4 --crack-across-ranks)
+  add_test(NAME mpi_identity_lammps_cube
+           COMMAND /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac>
+                   ${CMAKE_SOURCE_DIR}/bench/cases/lps3d_cube.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_cube 2,3,4 --set time.steps=30)
+  add_test(NAME mpi_refuses_fluid
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_refusal.py $<TARGET_FILE:perifrac>
+                   ${CMAKE_SOURCE_DIR}/examples/dam_break_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_refusal fluids)
+  set_tests_properties(mpi_identity_plate_crack mpi_identity_lammps_cube mpi_refuses_fluid
+                       PROPERTIES LABELS mpi PROCESSORS 2)
+endif()

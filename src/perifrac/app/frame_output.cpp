@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <utility>
 
+#include "perifrac/comm/communicator.hpp"
 #include "perifrac/core/error.hpp"
+#include "perifrac/io/pvtu_writer.hpp"
 #include "perifrac/io/atomic_file.hpp"
 
 namespace fs = std::filesystem;
@@ -61,6 +63,22 @@ void FrameOutput<D>::write() {
   std::vector<double> xyz(count * 3, 0.0);
   for (std::size_t i = 0; i < count; ++i)
     for (int d = 0; d < D; ++d) xyz[3 * i + d] = points.position[i][d];
+  const Communicator& comm = Communicator::world();
+  if (comm.distributed()) {  // each rank its piece, rank 0 the .pvtu that joins them
+    const std::string stem = fmt::format("{}_{:06d}", stem_, frames_++);
+    const FieldRegistry fields = selected_fields();
+    write_vtu((fs::path(out_) / "frames" / fmt::format("{}_{}.vtu", stem, comm.rank())).string(),
+              static_cast<long>(count), xyz, fields);
+    comm.barrier();  // every piece on disk before the .pvtu names it
+    if (comm.root()) {
+      std::vector<std::string> pieces;
+      for (int r = 0; r < comm.size(); ++r) pieces.push_back(fmt::format("{}_{}.vtu", stem, r));
+      const std::string name = "frames/" + stem + ".pvtu";
+      write_pvtu((fs::path(out_) / name).string(), pieces, fields);
+      pvd_.add(sim_.time(), name, 0);
+    }
+    return;
+  }
   const std::string name = fmt::format("frames/{}_{:06d}.vtu", stem_, frames_++);
   write_vtu((fs::path(out_) / name).string(), static_cast<long>(count), xyz,
             selected_fields());

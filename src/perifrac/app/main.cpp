@@ -4,8 +4,29 @@
 #include <cstdio>
 
 #include "perifrac/app/commands.hpp"
+#include "perifrac/comm/communicator.hpp"
 
+namespace {
+
+int run_main(int argc, char** argv);
+
+}  // namespace
+
+// Under mpirun every rank runs the same command; rank 0 alone speaks (the others' messages
+// would repeat it, and every error is collective: the same on every rank).
 int main(int argc, char** argv) {
+  perifrac::Communicator::start(argc, argv);
+  if (!perifrac::Communicator::world().root()) {
+    if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)) return 1;
+  }
+  const int code = run_main(argc, argv);
+  perifrac::Communicator::finish();
+  return code;
+}
+
+namespace {
+
+int run_main(int argc, char** argv) {
   CLI::App app{"perifrac: coupled total- and semi-Lagrangian peridynamics"};
   app.set_version_flag("--version", std::string("perifrac ") + PERIFRAC_VERSION);
   app.require_subcommand(1);
@@ -66,3 +87,5 @@ int main(int argc, char** argv) {
                                              : perifrac::KeysFormat::text);
   return perifrac::check_command(options);
 }
+
+}  // namespace

@@ -28,6 +28,7 @@
 #include "perifrac/app/series_output.hpp"
 #include "perifrac/app/simulation.hpp"
 #include "perifrac/app/stop_signal.hpp"
+#include "perifrac/comm/communicator.hpp"
 #include "perifrac/core/error.hpp"
 #include "perifrac/io/atomic_file.hpp"
 #include "perifrac/io/case_reader.hpp"
@@ -40,6 +41,10 @@ namespace {
 
 // How the steps (or iterations) ended, when no exception ended them.
 enum class Ending { completed, not_converged, interrupted };
+
+// A stop signal reaches each rank at its own moment: the ranks stop together, at the
+// first step where any of them has seen it.
+bool stop_agreed() { return Communicator::world().any(stop_requested()); }
 
 template <int D>
 class CaseRunner {
@@ -188,7 +193,7 @@ template <int D>
 void CaseRunner<D>::record_interruption(Progress& progress) {
   record(true);
   series_->flush();
-  checkpoint(progress);  // whatever output.checkpoint_every: the run is to be continued
+  if (!sim_.distributed()) checkpoint(progress);  // whatever checkpoint_every: to be continued
   const int signal = stop_signal();
   fmt::print(stderr, "\nperifrac: interrupted by {} at {} {} (t = {:.6g} s), wall {:.1f} s; output "
              "written up to it\n", signal == SIGINT ? "SIGINT" : "SIGTERM",
@@ -209,7 +214,7 @@ Ending CaseRunner<D>::relax(Progress& progress) {
   residual_ = relative_residual();
   converged_ = residual_ <= tolerance;
   if (!restart_) record(true);
-  while (!converged_ && sim_.step_index() < limit && !stop_requested()) {
+  while (!converged_ && sim_.step_index() < limit && !stop_agreed()) {
     sim_.relax_step();
     residual_ = relative_residual();
     converged_ = residual_ <= tolerance;
@@ -232,7 +237,7 @@ template <int D>
 Ending CaseRunner<D>::advance(Progress& progress) {
   const long total = sim_.total_steps();
   if (!restart_) record(true);
-  while (sim_.step_index() < total && !stop_requested()) {
+  while (sim_.step_index() < total && !stop_agreed()) {
     sim_.step();
     record(sim_.step_index() == total);
     progress.update(sim_.step_index(), sim_.time());
@@ -262,11 +267,18 @@ void CaseRunner<D>::print_setup() const {
   if (sim_.is_static())
     fmt::print(stderr, "perifrac: {} points, {} bonds, static (adaptive dynamic relaxation, tolerance "
                "{:.1e}, at most {} iterations), {} threads -> {}\n",
-               sim_.real_points(), sim_.bond_pairs(), sim_.spec().time.tolerance, total,
+               sim_.total_points(), sim_.bond_pairs(), sim_.spec().time.tolerance, total,
                omp_get_max_threads(), out_);
   else
     fmt::print(stderr, "perifrac: {} points, {} bonds, dt = {:.4g} s, {} steps, {} threads -> {}\n",
-               sim_.real_points(), sim_.bond_pairs(), sim_.dt(), total, omp_get_max_threads(), out_);
+               sim_.total_points(), sim_.bond_pairs(), sim_.dt(), total, omp_get_max_threads(), out_);
+  if (sim_.distributed()) {
+    const Communicator& comm = Communicator::world();
+    fmt::print(stderr, "perifrac: {} ranks (Zoltan RCB), rank 0 holds {} points and {} ghosts; {} ghost "
+               "points sent per exchange over all ranks\n",
+               comm.size(), sim_.real_points(), sim_.points().ghosts(),
+               comm.sum(static_cast<long>(sim_.halo_points_sent())));
+  }
   if (const auto* fluid = sim_.fluid())
     fmt::print(stderr, "perifrac: {} fluid points, fluid dt {:.4g} s\n", fluid->points().size(),
                fluid->time_step());
@@ -278,9 +290,13 @@ void CaseRunner<D>::print_setup() const {
 template <int D>
 int CaseRunner<D>::run(const std::string& resolved_yaml) {
   frames_.prepare();  // bad input (output.fields, apertures): fails before writing anything
-  if (overwrite_) remove_run_files(out_, stem_);  // refuse_other_run has let it through
-  fs::create_directories(fs::path(out_) / "frames");
-  write_file_atomically((fs::path(out_) / "case.resolved.yaml").string(), resolved_yaml);
+  const Communicator& comm = Communicator::world();
+  if (comm.root()) {  // the folder is rank 0's; the other ranks write only their frame pieces
+    if (overwrite_) remove_run_files(out_, stem_);  // refuse_other_run has let it through
+    fs::create_directories(fs::path(out_) / "frames");
+    write_file_atomically((fs::path(out_) / "case.resolved.yaml").string(), resolved_yaml);
+  }
+  comm.barrier();
   case_text_ = resolved_yaml;
   const OutputSpec& output = sim_.spec().output;
   const long total = sim_.total_steps();

@@ -8,6 +8,7 @@
 
 #include "perifrac/app/fracture_report.hpp"
 #include "perifrac/app/state_hash.hpp"
+#include "perifrac/comm/communicator.hpp"
 #include "perifrac/io/atomic_file.hpp"
 
 namespace fs = std::filesystem;
@@ -20,8 +21,12 @@ void write_run_summary(const Simulation<D>& sim, const std::string& dir, const R
   summary["status"] = state.status;
   if (!state.message.empty()) summary["message"] = state.message;
   summary["dimension"] = D;
-  summary["points"] = sim.real_points();
-  summary["mirror_points"] = sim.points().size() - sim.real_points();
+  const Communicator& comm = Communicator::world();
+  summary["points"] = sim.total_points();
+  summary["mirror_points"] = sim.distributed() ? 0 : sim.points().size() - sim.real_points();
+  summary["ranks"] = comm.size();
+  if (sim.distributed())  // the halo: ghost points sent per exchange, over all ranks
+    summary["halo_points_per_exchange"] = comm.sum(static_cast<long>(sim.halo_points_sent()));
   summary["bonds"] = sim.bond_pairs();
   summary["steps"] = sim.step_index();
   summary["dt"] = sim.dt();
@@ -33,9 +38,9 @@ void write_run_summary(const Simulation<D>& sim, const std::string& dir, const R
   summary["threads"] = omp_get_max_threads();
   summary["point_steps_per_second"] =
       state.wall_seconds > 0
-          ? static_cast<double>(sim.real_points()) * static_cast<double>(sim.step_index()) / state.wall_seconds
+          ? static_cast<double>(sim.total_points()) * static_cast<double>(sim.step_index()) / state.wall_seconds
           : 0.0;
-  summary["memory_bytes"] = sim.memory_bytes();
+  summary["memory_bytes"] = comm.sum(static_cast<long>(sim.memory_bytes()));  // every rank's
   summary["fluid_points"] = sim.fluid() ? sim.fluid()->points().size() : 0;
   if (const auto* fluid = sim.fluid()) summary["fluid_dt"] = fluid->time_step();
   if (const auto* crack = sim.crack_flow()) {  // the fluid carried in the cracks
@@ -70,7 +75,7 @@ void write_run_summary(const Simulation<D>& sim, const std::string& dir, const R
   for (const auto& body : sim.body_summaries())
     bodies.push_back({{"name", body.name}, {"points", body.points}, {"bonds", body.bonds}});
   summary["bodies"] = bodies;
-  write_file_atomically((fs::path(dir) / "summary.json").string(), summary.dump(2) + "\n");
+  if (comm.root()) write_file_atomically((fs::path(dir) / "summary.json").string(), summary.dump(2) + "\n");
 }
 
 template void write_run_summary<2>(const Simulation<2>&, const std::string&, const RunSummaryState&);

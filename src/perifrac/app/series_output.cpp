@@ -90,7 +90,7 @@ void SeriesOutput<D>::declare_columns() {
       std::vector<std::string> names;
       for (int d = 0; d < D; ++d) names.push_back(fmt::format("reaction_{}_{}", bc.name, kAxes[d]));
       add_group(std::move(names), [&sim, &bc](const RowState&, std::vector<double>& row) {
-        const Vec<D> reaction = sim.boundaries().reaction(bc, sim.points());
+        const Vec<D> reaction = sim.reaction(bc);  // every rank's points
         for (int d = 0; d < D; ++d) row.push_back(reaction[d]);
       });
     }
@@ -177,12 +177,13 @@ void SeriesOutput<D>::declare_probe(const ProbeSpec& spec) {
     for (int d = 0; d < D; ++d) probe.direction[d] = spec.direction[d];
     probe.threshold = spec.threshold;
     add_group({spec.name + "_length"}, [&sim, probe](const RowState&, std::vector<double>& row) {
-      row.push_back(probe_damage_front(sim.points(), sim.real_points(), probe.at, probe.direction,
-                                       probe.threshold));
+      row.push_back(Communicator::world().max(
+          probe_damage_front(sim.points(), sim.real_points(), probe.at, probe.direction, probe.threshold)));
     });
     return;
   }
-  // A point probe: the real point nearest to the probe's point in the reference configuration.
+  // A point probe: the real point nearest to the probe's point in the reference
+  // configuration, the first in the whole store's order among equals (on any rank count).
   const auto& points = sim.points();
   double best = 1e300;
   for (std::size_t i = 0; i < sim.real_points(); ++i) {
@@ -193,20 +194,34 @@ void SeriesOutput<D>::declare_probe(const ProbeSpec& spec) {
       probe.point = static_cast<Index>(i);
     }
   }
+  const Communicator& comm = Communicator::world();
+  const double nearest = comm.min(best);
+  const double mine = best == nearest ? static_cast<double>(sim.serial_index(probe.point)) : 1e300;
+  const bool here = mine == comm.min(mine);  // this rank holds the probe's point
+  // Its values on every rank: the holder's, summed with the others' zeros.
+  const auto shared = [here](std::size_t count, const auto& values_here, std::vector<double>& row) {
+    std::vector<double> values = here ? values_here() : std::vector<double>(count, 0.0);
+    Communicator::world().sum(values);
+    row.insert(row.end(), values.begin(), values.end());
+  };
   if (spec.field == "damage") {
-    add_group({spec.name + "_damage"}, [&sim, probe](const RowState&, std::vector<double>& row) {
-      row.push_back(sim.points().damage[probe.point]);
+    add_group({spec.name + "_damage"}, [&sim, probe, shared](const RowState&, std::vector<double>& row) {
+      shared(1, [&] { return std::vector<double>{sim.points().damage[probe.point]}; }, row);
     });
     return;
   }
   const bool velocity = spec.field == "velocity";
   std::vector<std::string> names;
   for (int d = 0; d < D; ++d) names.push_back(fmt::format("{}_{}{}", spec.name, velocity ? 'v' : 'u', kAxes[d]));
-  add_group(std::move(names), [&sim, probe, velocity](const RowState&, std::vector<double>& row) {
+  add_group(std::move(names), [&sim, probe, velocity, shared](const RowState&, std::vector<double>& row) {
     const auto& p = sim.points();
-    for (int d = 0; d < D; ++d)
-      row.push_back(velocity ? p.velocity[probe.point][d]
-                             : p.position[probe.point][d] - p.reference[probe.point][d]);
+    shared(D, [&] {
+      std::vector<double> values;
+      for (int d = 0; d < D; ++d)
+        values.push_back(velocity ? p.velocity[probe.point][d]
+                                  : p.position[probe.point][d] - p.reference[probe.point][d]);
+      return values;
+    }, row);
   });
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "perifrac/app/simulation.hpp"
+#include "perifrac/comm/communicator.hpp"
 #include "perifrac/io/series_writer.hpp"
 
 namespace perifrac {
@@ -23,7 +24,10 @@ class SeriesOutput {
 
   // One row; `residual` is the static solver's relative residual (unused when dynamic).
   void add_row(double residual);
-  void flush() { writer_->flush(); }
+  // The file on rank 0 (every rank computes the rows: their totals are collective).
+  void flush() {
+    if (Communicator::world().root()) writer_->flush();
+  }
   SeriesWriter& writer() { return *writer_; }
   const SeriesWriter& writer() const { return *writer_; }
 

@@ -13,6 +13,8 @@
 #include "perifrac/app/fluid_overlap.hpp"
 #include "perifrac/app/memory_estimate.hpp"
 #include "perifrac/app/step_count.hpp"
+#include "perifrac/comm/communicator.hpp"
+#include "perifrac/core/exact_sum.hpp"
 #include "perifrac/core/error.hpp"
 #include "perifrac/geometry/lattice.hpp"
 #include "perifrac/solid/body_lattice.hpp"
@@ -85,7 +87,8 @@ Simulation<D>::Simulation(const CaseSpec& spec) : spec_(spec), solid_(laws_, D) 
     }
     contact_ = std::make_unique<ContactForces<D>>(contact, std::move(contact_laws), points_);
   }
-  stable_dt_ = estimate_stable_dt();
+  stable_dt_ = estimate_stable_dt();  // on the whole store: the same on every rank
+  if (Communicator::world().distributed()) distribute();
   double auto_dt = spec_.time.safety_factor * stable_dt_;
   const bool fluid_points = std::any_of(spec_.fluids.begin(), spec_.fluids.end(),
                                         [](const FluidSpec& f) { return f.region != nullptr; });
@@ -212,7 +215,8 @@ template <int D>
 double Simulation<D>::external_power() const {
   // Power of everything but the bonds: loads on free components, support reactions
   // (minus the bond force) on held components.
-  double power = 0;
+  // An exact sum: the external work is the same for any order of the points or ranks.
+  ExactSum power;
   const long n = static_cast<long>(points_.owned);
   for (long i = 0; i < n; ++i) {
     if (points_.flags[i] & kRigid) continue;
@@ -220,10 +224,11 @@ double Simulation<D>::external_power() const {
       const double load = (points_.flags[i] & fixed_flag(d))
                               ? -points_.internal_force[i][d]
                               : points_.force[i][d] - points_.internal_force[i][d];
-      power += load * points_.velocity[i][d] * points_.volume[i];
+      power.add(load * points_.velocity[i][d] * points_.volume[i]);
     }
   }
-  return power;
+  Communicator::world().sum(power);
+  return power.value();
 }
 
 template <int D>
@@ -247,6 +252,7 @@ void Simulation<D>::check_state() const {
       }
     }
   }
+  std::optional<NumericalError> problem;
   if (bad >= 0) {
     const std::string where = fmt::format(" (point id {}, body '{}', at [{}])",
                                           points_.global_id[bad],
@@ -257,25 +263,29 @@ void Simulation<D>::check_state() const {
                                                                points_.reference[bad][d]);
                                             return s;
                                           }());
-    throw NumericalError(step_, time_, points_.global_id[bad],
-                         (cause == 1 ? "position or velocity is not finite"
-                                     : "moved more than one spacing in a step (time step too "
-                                       "large or the model blew up)") +
-                             where);
+    problem.emplace(step_, time_, points_.global_id[bad],
+                    (cause == 1 ? "position or velocity is not finite"
+                                : "moved more than one spacing in a step (time step too "
+                                  "large or the model blew up)") +
+                        where);
   }
+  agree_on_failure(problem ? &*problem : nullptr);
 }
+
 
 template <int D>
 void Simulation<D>::check_energy_growth() const {
-  double kinetic = 0, mass = 0;
+  ExactSum kinetic_sum, mass_sum;  // exact: every rank judges the same total
   const long n = static_cast<long>(points_.owned);
-#pragma omp parallel for schedule(static) reduction(+ : kinetic, mass)
   for (long i = 0; i < n; ++i) {
     if (points_.flags[i] & kRigid) continue;
     const double m = points_.density[i] * points_.volume[i];
-    kinetic += 0.5 * m * points_.velocity[i].squaredNorm();
-    mass += m;
+    kinetic_sum.add(0.5 * m * points_.velocity[i].squaredNorm());
+    mass_sum.add(m);
   }
+  Communicator::world().sum(kinetic_sum);
+  Communicator::world().sum(mass_sum);
+  const double kinetic = kinetic_sum.value(), mass = mass_sum.value();
   // Below the floor (every point at a millionth of a spacing per step) nothing is judged:
   // round-off while E0 + W is still zero.
   const double creep = 1e-6 * spec_.min_body_spacing() / dt_;
@@ -302,11 +312,16 @@ template <int D>
 EnergyReport Simulation<D>::energies() const {
   EnergyReport report;
   const std::vector<double> w = strain_energy_density();
+  ExactSum kinetic, strain;  // exact: the same totals for any number of ranks
   for (std::size_t i = 0; i < points_.owned; ++i) {
     const double mass = points_.density[i] * points_.volume[i];
-    report.kinetic += 0.5 * mass * points_.velocity[i].squaredNorm();
-    report.strain += w[i] * points_.volume[i];
+    kinetic.add(0.5 * mass * points_.velocity[i].squaredNorm());
+    strain.add(w[i] * points_.volume[i]);
   }
+  Communicator::world().sum(kinetic);
+  Communicator::world().sum(strain);
+  report.kinetic = kinetic.value();
+  report.strain = strain.value();
   report.external_work = external_work_;
   if (contact_) report.contact = contact_->energy(points_, bonds_);
   return report;
@@ -314,10 +329,12 @@ EnergyReport Simulation<D>::energies() const {
 
 template <int D>
 double Simulation<D>::max_damage() const {
+  if (distributed()) return max_damage_;  // not collective: the progress line reads it
   double m = 0;
   for (std::size_t i = 0; i < points_.owned; ++i) m = std::max(m, points_.damage[i]);
   return m;
 }
+
 
 template <int D>
 FieldRegistry Simulation<D>::output_fields() const {

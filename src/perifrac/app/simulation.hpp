@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "perifrac/spec/case_spec.hpp"
+#include "perifrac/core/error.hpp"
 #include "perifrac/app/state_visitor.hpp"
 #include "perifrac/bc/boundary_set.hpp"
 #include "perifrac/bc/mirror_layers.hpp"
@@ -85,8 +86,21 @@ class Simulation {
   double dt() const { return dt_; }
   double stable_dt() const { return stable_dt_; }
   long total_steps() const { return total_steps_; }
-  long broken_bond_halves() const { return broken_halves_; }
-  long bond_pairs() const { return static_cast<long>(bonds_.bonds() / 2); }
+  long broken_bond_halves() const { return broken_halves_; }  // every rank's
+  // Every rank's points and bond pairs (the bodies' counts; real_points() is this rank's).
+  long total_points() const;
+  long bond_pairs() const;
+  // Distributed runs (sync/rank_share.hpp): this process holds its share of the points;
+  // serial_index(i) is point i's index in the whole (one-rank) store, the order every
+  // tie is broken in so that ranks choose as one rank would.
+  bool distributed() const { return !serial_index_.empty(); }
+  long serial_index(std::size_t i) const {
+    return serial_index_.empty() ? static_cast<long>(i) : static_cast<long>(serial_index_[i]);
+  }
+  // Ghost points this rank sends per exchange (0 on one rank).
+  std::size_t halo_points_sent() const { return halo_points_sent_; }
+  // Reaction of a constrained boundary over every rank's points (collective).
+  Vec<D> reaction(const ResolvedBoundary<D>& boundary) const;
   std::size_t memory_bytes() const {
     return points_.bytes() + bonds_.bytes() + (fluid_ ? fluid_->bytes() + walls_->bytes() : 0) +
            (contact_ ? contact_->bytes() : 0);
@@ -116,6 +130,14 @@ class Simulation {
  private:
   void build_points();
   void build_fluid();
+  // A distributed run: partitions the whole store and keeps this rank's share, its bonds,
+  // boundary lists and halo (simulation_distribute.cpp). Refuses what does not run
+  // distributed yet.
+  void distribute();
+  // The collective end of a check: when any rank found `problem`, every rank throws the
+  // NumericalError of the lowest such rank (so no rank waits for an exchange that never
+  // comes, and all report one message).
+  void agree_on_failure(const NumericalError* problem) const;
   double estimate_stable_dt() const;
   // S_i = sum_j C_ij V_j: the stiffness bound behind the stable step and the ADR density.
   std::vector<double> point_stiffness() const;
@@ -161,6 +183,9 @@ class Simulation {
   double stable_dt_ = 0;
   long total_steps_ = 0;
   long broken_halves_ = 0;
+  std::vector<Index> serial_index_;   // distributed runs: local point -> whole store
+  std::size_t halo_points_sent_ = 0;
+  double max_damage_ = 0;             // distributed runs: every rank's, after each evaluation
   double external_work_ = 0;
   double last_power_ = 0;
   double initial_energy_ = 0;  // K + U + C at t = 0 (initialise)

@@ -3,7 +3,10 @@
 // other points. One plan per solver: step() (velocity Verlet; the fluid by symplectic
 // Euler inside it) and relax_step() (adaptive dynamic relaxation). Nothing else orders a
 // step; a new term goes into the phase that owns its medium (docs/architecture.md).
+#include <algorithm>
 #include <cmath>
+
+#include "perifrac/comm/communicator.hpp"
 
 #include "perifrac/app/simulation.hpp"
 
@@ -69,11 +72,17 @@ void Simulation<D>::relax_step() {
 //  stored fluid advanced by crack_flow_dt)
 template <int D>
 void Simulation<D>::compute_forces(bool allow_breaking, double crack_flow_dt) {
-  broken_halves_ += solid_.state_pass(points_, bonds_, allow_breaking);
+  const Communicator& comm = Communicator::world();
+  broken_halves_ += comm.sum(solid_.state_pass(points_, bonds_, allow_breaking));
   sync_->solid_state(points_, solid_);
   solid_.force_pass(points_, bonds_);
   solid_.update_damage(points_, bonds_);
   sync_->damage(points_);
+  if (distributed()) {  // every rank's largest damage, for the progress line and the output
+    double largest = 0;
+    for (std::size_t i = 0; i < points_.owned; ++i) largest = std::max(largest, points_.damage[i]);
+    max_damage_ = comm.max(largest);
+  }
   if (contact_) contact_->add_forces(points_, bonds_);  // internal: part of internal_force
   if (fluid_) fluid_forces();
   // The crack flow on the cells of this step's broken bonds (after the damage sync).

@@ -126,11 +126,28 @@ void BoundarySet<D>::add_body_forces(PointStore<D>& points, long step) const {
 }
 
 template <int D>
-Vec<D> BoundarySet<D>::reaction(const ResolvedBoundary<D>& boundary,
-                                const PointStore<D>& points) const {
-  Vec<D> total = Vec<D>::Zero();
-  for (Index i : boundary.points) total -= points.internal_force[i] * points.volume[i];
+std::array<ExactSum, D> BoundarySet<D>::reaction(const ResolvedBoundary<D>& boundary,
+                                                 const PointStore<D>& points) const {
+  std::array<ExactSum, D> total;
+  for (Index i : boundary.points)
+    for (int d = 0; d < D; ++d) total[d].add(-points.internal_force[i][d] * points.volume[i]);
   return total;
+}
+
+template <int D>
+void BoundarySet<D>::keep_owned(const std::vector<Index>& local_of_whole, std::size_t owned) {
+  for (ResolvedBoundary<D>& bc : boundaries_) {
+    std::vector<Index> points;
+    std::vector<Vec<D>> point_force;
+    for (std::size_t k = 0; k < bc.points.size(); ++k) {
+      const Index local = local_of_whole[bc.points[k]];
+      if (local < 0 || static_cast<std::size_t>(local) >= owned) continue;
+      points.push_back(local);
+      if (!bc.point_force.empty()) point_force.push_back(bc.point_force[k]);
+    }
+    bc.points = std::move(points);
+    bc.point_force = std::move(point_force);
+  }
 }
 
 template class BoundarySet<2>;

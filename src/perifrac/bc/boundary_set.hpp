@@ -1,9 +1,11 @@
 #pragma once
 // Boundary conditions resolved to point lists: held components, prescribed
 // velocities, ramped body-force layers and no-fail zones.
+#include <array>
 #include <string>
 #include <vector>
 
+#include "perifrac/core/exact_sum.hpp"
 #include "perifrac/spec/case_spec.hpp"
 #include "perifrac/model/point_store.hpp"
 
@@ -40,9 +42,16 @@ class BoundarySet {
   // Adds ramped body forces into points.force.
   void add_body_forces(PointStore<D>& points, long step) const;
 
+  // A distributed run keeps a rank's share of the points (sync/rank_share.hpp): each list
+  // becomes its points that this rank owns, as local indices (local_of_whole[i] in
+  // [0, owned); -1 or a ghost's index drops the point, whose owner applies the condition).
+  void keep_owned(const std::vector<Index>& local_of_whole, std::size_t owned);
+
   const std::vector<ResolvedBoundary<D>>& boundaries() const { return boundaries_; }
-  // Reaction force of a constrained boundary: what the support applies to the body.
-  Vec<D> reaction(const ResolvedBoundary<D>& boundary, const PointStore<D>& points) const;
+  // Reaction force of a constrained boundary, what the support applies to the body, over
+  // this rank's points: exact sums per component (a distributed run adds the ranks' sums,
+  // and the total is the same for any number of ranks).
+  std::array<ExactSum, D> reaction(const ResolvedBoundary<D>& boundary, const PointStore<D>& points) const;
 
  private:
   std::vector<ResolvedBoundary<D>> boundaries_;

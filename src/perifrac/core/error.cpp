@@ -26,6 +26,7 @@ InputError::InputError(std::string file, int line, int column, std::string key, 
 NumericalError::NumericalError(long step, double time, long point, std::string cause)
     : std::runtime_error(fmt::format("numerical failure at step {} (t = {:.6g} s), point {}: {}",
                                      step, time, point, cause)),
+      cause_(std::move(cause)),
       step_(step),
       time_(time),
       point_(point) {}

@@ -32,8 +32,10 @@ class NumericalError : public std::runtime_error {
   long step() const { return step_; }
   double time() const { return time_; }
   long point() const { return point_; }
+  const std::string& cause() const { return cause_; }  // what() without the step and time
 
  private:
+  std::string cause_;
   long step_;
   double time_;
   long point_;

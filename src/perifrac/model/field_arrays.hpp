@@ -21,10 +21,11 @@ void resize_zero(std::vector<T>& values, std::size_t n) {
   values.resize(n, zero_of<T>());
 }
 
-// new index k holds old entry order[k].
+// new index k holds old entry order[k]; `order` may pick a subset (a rank's share of the
+// points), and the array becomes order.size() long.
 template <typename T>
 void apply_order(std::vector<T>& values, const std::vector<Index>& order) {
-  std::vector<T> reordered(values.size());
+  std::vector<T> reordered(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) reordered[k] = values[order[k]];
   values.swap(reordered);
 }

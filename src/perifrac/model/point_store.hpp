@@ -76,7 +76,8 @@ struct PointStore {
 
   // New entries are zero.
   void resize(std::size_t n);
-  // Reorders every array by `order` (new index k holds old point order[k]).
+  // Reorders every array by `order` (new index k holds old point order[k]; a subset of the
+  // points when `order` is shorter).
   void permute(const std::vector<Index>& order);
 
   std::size_t bytes() const;

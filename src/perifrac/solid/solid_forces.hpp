@@ -52,6 +52,15 @@ class SolidForces {
     if (mirror_signs_.size() != mirrors_.size()) mirror_signs_.assign(mirrors_.size(), Vec<D>::Ones());
   }
 
+  // The per-point arrays of pass 1 that the force pass reads at a partner besides the
+  // store's dilatation: f(array) for each (the LPS/PMB force-state coefficients), so that
+  // a GhostSync can bring them to the ghosts. Correspondence keeps tensors of its own.
+  template <typename F>
+  void for_each_partner_state(F&& f) {
+    f(coeff_a_);
+    f(coeff_b_);
+  }
+
   // The correspondence state (F, P) of the last compute(); active() is false when no
   // material is correspondence.
   const CorrespondenceForces<D>& correspondence() const { return correspondence_; }

@@ -1,0 +1,101 @@
+// A distributed run's set-up and its collective pieces (simulation.hpp): every rank builds
+// the whole store and its bonds exactly as one rank would, Zoltan assigns the owners, and
+// each rank keeps its share (sync/rank_share.hpp); the sync points then exchange the halo.
+#include <fmt/format.h>
+
+#include <string>
+
+#include "perifrac/app/simulation.hpp"
+#include "perifrac/comm/communicator.hpp"
+#include "perifrac/sync/partition.hpp"
+#include "perifrac/sync/rank_share.hpp"
+#include "perifrac/sync/rank_sync.hpp"
+
+namespace perifrac {
+
+namespace {
+
+// What a distributed run cannot hold yet: each refused with its key (exit 2), so that a
+// user learns it before the set-up, not from a wrong result.
+void refuse_undistributed_features(const CaseSpec& spec, int ranks) {
+  const auto refuse = [&](const std::string& key, const std::string& what) {
+    throw InputError(spec.file, 0, 0, key,
+                     fmt::format("{} does not run on several ranks yet (this run has {}): run it "
+                                 "on one rank, with OpenMP threads (--threads)",
+                                 what, ranks));
+  };
+  if (!spec.fluids.empty()) refuse("fluids", "a fluid");
+  if (spec.contact.enabled) refuse("contact", "contact");
+  if (spec.time.solver == SolverKind::static_relaxation) refuse("time.solver", "the static solver");
+  if (!spec.symmetry_planes.empty()) refuse("symmetry_planes", "a symmetry plane");
+  if (spec.coupling.crack_flow == CouplingSpec::CrackFlow::lubrication)
+    refuse("coupling.crack_flow", "the crack flow");
+  if (!spec.apertures.empty()) refuse("apertures", "an aperture profile");
+  if (spec.output.checkpoint_every > 0 || spec.output.checkpoint_wall_seconds > 0)
+    refuse("output.checkpoint_every", "a checkpoint");
+  for (const auto& [name, material] : spec.materials)
+    if (material.model == SolidModel::correspondence)
+      refuse("materials." + name + ".model", "a correspondence material");
+}
+
+}  // namespace
+
+template <int D>
+void Simulation<D>::distribute() {
+  const Communicator& comm = Communicator::world();
+  refuse_undistributed_features(spec_, comm.size());
+  const std::vector<int> owner = partition_points(points_, bonds_, comm);
+  RankShare share = share_points({&bonds_, &precrack_cut_}, owner, comm.rank(), comm.size());
+  boundaries_.keep_owned(share.local_of_whole, share.owned);
+  keep_share(points_, bonds_, share);
+  keep_share(precrack_cut_, share);
+  serial_index_ = share.whole_of_local;
+  halo_points_sent_ = share.halo.sent_points();
+  sync_ = std::make_unique<RankSync<D>>(comm, std::move(share.halo));
+}
+
+template <int D>
+void Simulation<D>::agree_on_failure(const NumericalError* problem) const {
+  const Communicator& comm = Communicator::world();
+  if (!comm.distributed()) {
+    if (problem) throw *problem;
+    return;
+  }
+  const int first = comm.min(problem ? comm.rank() : comm.size());
+  if (first == comm.size()) return;
+  // "point id, newline, cause" of the first failing rank.
+  const std::string text =
+      comm.broadcast(problem ? fmt::format("{}\n{}", problem->point(), problem->cause()) : "", first);
+  const std::size_t newline = text.find('\n');
+  throw NumericalError(step_, time_, std::stol(text.substr(0, newline)), text.substr(newline + 1));
+}
+
+template <int D>
+long Simulation<D>::total_points() const {
+  long total = 0;
+  for (const BodySummary& body : body_summaries_) total += body.points;
+  return total;
+}
+
+template <int D>
+long Simulation<D>::bond_pairs() const {
+  long total = 0;
+  for (const BodySummary& body : body_summaries_) total += body.bonds;
+  return total;
+}
+
+template <int D>
+Vec<D> Simulation<D>::reaction(const ResolvedBoundary<D>& boundary) const {
+  std::array<ExactSum, D> sums = boundaries_.reaction(boundary, points_);
+  Vec<D> total;
+  for (int d = 0; d < D; ++d) {
+    Communicator::world().sum(sums[d]);
+    total[d] = sums[d].value();
+  }
+  return total;
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace perifrac

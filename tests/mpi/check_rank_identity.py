@@ -1,0 +1,88 @@
+#!/usr/bin/python3
+"""A distributed run must be the run on one rank, bit for bit (issue 21).
+
+Runs CASE once without mpirun (the serial path) and once under `mpirun -np N` for each N,
+and compares summary.json's state_hash and the whole series.csv. Exit 1 on any difference.
+
+usage: check_rank_identity.py PERIFRAC CASE WORKDIR RANKS [--crack-across-ranks] [--set key=value ...]
+  --crack-across-ranks: also require that the last frame's damage lies on two or more ranks.
+"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+
+def run(command, env):
+    result = subprocess.run(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if result.returncode != 0:
+        sys.exit(f"FAIL: {' '.join(command)} exited {result.returncode}:\n{result.stdout[-3000:]}")
+    return result.stdout
+
+
+def main():
+    perifrac, case, work, ranks = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
+    extra = sys.argv[5:]
+    crack_across = "--crack-across-ranks" in extra
+    extra = [a for a in extra if a != "--crack-across-ranks"]
+    env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1",
+               OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    runs = {}
+    for n in ["serial"] + ranks.split(","):
+        out = os.path.join(work, f"ranks_{n}")
+        prefix = [] if n == "serial" else ["mpirun", "-np", n, "--oversubscribe"]
+        run(prefix + [perifrac, "run", case, "-o", out] + extra, env)
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+        with open(os.path.join(out, "series.csv")) as f:
+            series = f.read()
+        runs[n] = (summary, series)
+        print(f"{n:>6}: ranks {summary['ranks']}, state_hash {summary['state_hash']}, "
+              f"broken bonds {summary['broken_bonds']}, {summary['wall_seconds']:.2f} s")
+    serial_summary, serial_series = runs["serial"]
+    failed = False
+    for n, (summary, series) in runs.items():
+        if n != "serial" and summary["ranks"] != int(n):
+            print(f"FAIL: the {n}-rank run reports {summary['ranks']} ranks")
+            failed = True
+        if summary["state_hash"] != serial_summary["state_hash"]:
+            print(f"FAIL: state_hash at {n} ranks {summary['state_hash']} != serial {serial_summary['state_hash']}")
+            failed = True
+        if series != serial_series:
+            print(f"FAIL: series.csv at {n} ranks differs from the serial run's")
+            failed = True
+    if crack_across:  # the crack must cross rank boundaries, or the test shows little
+        for n in runs:
+            if n == "serial":
+                continue
+            pieces = damaged_pieces(os.path.join(work, f"ranks_{n}"))
+            print(f"{n:>6}: ranks holding damage >= 0.5 in the last frame: {pieces}")
+            if len(pieces) < 2:
+                print(f"FAIL: at {n} ranks the crack lies on {len(pieces)} rank(s); it must cross between ranks")
+                failed = True
+    sys.exit(1 if failed else 0)
+
+
+def damaged_pieces(out):
+    """The ranks whose piece of the last frame holds a point with damage >= 0.5."""
+    import glob
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    last = sorted(glob.glob(os.path.join(out, "frames", "*.pvtu")))[-1]
+    stem = last[:-len(".pvtu")]
+    ranks = []
+    for piece in sorted(glob.glob(stem + "_*.vtu")):
+        reader = vtk.vtkXMLUnstructuredGridReader()
+        reader.SetFileName(piece)
+        reader.Update()
+        damage = vtk_to_numpy(reader.GetOutput().GetPointData().GetArray("damage"))
+        if damage.size and damage.max() >= 0.5:
+            ranks.append(int(piece[len(stem) + 1:-len(".vtu")]))
+    return ranks
+
+
+if __name__ == "__main__":
+    main()
