@@ -17,7 +17,9 @@
 namespace perifrac {
 
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitInternal = 1;      // anything unforeseen (a failed write)
+// A file that could not be written (a frame, series.csv, a checkpoint: the message names
+// it; summary.json says "failed" if it can still be written), or anything unforeseen.
+inline constexpr int kExitInternal = 1;
 inline constexpr int kExitBadInput = 2;      // the case, the options, the output folder, memory
 inline constexpr int kExitNumerical = 3;     // NumericalError: the state went unstable
 inline constexpr int kExitNotConverged = 4;  // static: max_iterations above the tolerance

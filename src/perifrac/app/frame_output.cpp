@@ -61,16 +61,18 @@ void FrameOutput<D>::write() {
   std::vector<double> xyz(count * 3, 0.0);
   for (std::size_t i = 0; i < count; ++i)
     for (int d = 0; d < D; ++d) xyz[3 * i + d] = points.position[i][d];
-  const std::string name = fmt::format("frames/{}_{:06d}.vtu", stem_, frames_++);
+  const long index = frames_;
+  const std::string name = fmt::format("frames/{}_{:06d}.vtu", stem_, index);
   write_vtu((fs::path(out_) / name).string(), static_cast<long>(count), xyz,
             selected_fields());
+  ++frames_;  // only once on disk: summary.json's frame count after a failed write
   pvd_.add(sim_.time(), name, 0);
   if (const auto* fluid = sim_.fluid()) {  // fluid points: a second file, part 1 of the timestep
     const auto& fp = fluid->points();
     std::vector<double> fxyz(fp.size() * 3, 0.0);
     for (std::size_t i = 0; i < fp.size(); ++i)
       for (int d = 0; d < D; ++d) fxyz[3 * i + d] = fp.position[i][d];
-    const std::string fname = fmt::format("frames/{}_fluid_{:06d}.vtu", stem_, frames_ - 1);
+    const std::string fname = fmt::format("frames/{}_fluid_{:06d}.vtu", stem_, index);
     write_vtu((fs::path(out_) / fname).string(), static_cast<long>(fp.size()), fxyz,
               fluid->output_fields());
     pvd_.add(sim_.time(), fname, 1);

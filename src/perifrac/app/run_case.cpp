@@ -126,8 +126,7 @@ void CaseRunner<D>::restore_output() {
   if (output.series_columns != series_->writer().columns())
     throw InputError(checkpoint_path(out_), 0, 0, "",
                      "the checkpoint's series.csv has other columns than this case writes");
-  series_->writer().restore_rows(output.series_rows);
-  series_->flush();  // drops the rows a killed run wrote after its checkpoint
+  series_->writer().restore_rows(output.series_rows);  // written by run(), where a failure is reported
   frames_.restore(output.frames, output.pvd);
   last_row_ = output.last_row;
   last_frame_ = output.last_frame;
@@ -295,7 +294,10 @@ int CaseRunner<D>::run(const std::string& resolved_yaml) {
   if (restart_) progress.resume_from(sim_.step_index());
   Ending ending = Ending::completed;
   try {
-    if (!restart_) sim_.initialise();  // a restart's forces are the checkpoint's
+    if (restart_)
+      series_->flush();  // drops the rows a killed run wrote after its checkpoint
+    else
+      sim_.initialise();  // a restart's forces are the checkpoint's
     ending = sim_.is_static() ? relax(progress) : advance(progress);
   } catch (const NumericalError& error) {
     fmt::print(stderr, "\nperifrac: error: {}\n", error.what());
@@ -303,8 +305,9 @@ int CaseRunner<D>::run(const std::string& resolved_yaml) {
     write_summary("failed", error.what(), progress.elapsed_seconds());
     return kExitNumerical;
   } catch (const std::exception& error) {
-    // Any other failure (a write, memory) still leaves a summary saying so, if it can be
-    // written; the exit code stays that of the error (exit_codes.hpp).
+    // Any other failure (a frame, series or checkpoint write, memory) still leaves a summary
+    // saying so, if it can be written; the exit code stays that of the error (exit_codes.hpp:
+    // 1 for a write).
     try {
       write_summary("failed", error.what(), progress.elapsed_seconds());
     } catch (const std::exception&) {

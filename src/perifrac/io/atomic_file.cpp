@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "perifrac/io/write_fault.hpp"
+
 namespace perifrac {
 
 namespace {
@@ -53,11 +55,14 @@ void write_file_atomically(const std::string& path, std::string_view content) {
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.flush();
     out.close();  // close() flushes too; its failure (e.g. disk full) sets failbit
-    if (!out) {
-      const int saved = errno;
+    // An injected fault (write_fault.hpp) takes the path of a real failure, as EIO.
+    const bool injected = out && write_fault_injected(path);
+    if (!out || injected) {
+      const int saved = injected ? EIO : errno;
       remove_quietly(temp);
       throw std::runtime_error("failed writing " + std::to_string(content.size()) +
-                               " bytes to '" + path + "'" + errno_suffix(saved));
+                               " bytes to '" + path + "'" + errno_suffix(saved) +
+                               (injected ? " (injected by PERIFRAC_FAIL_WRITE)" : ""));
     }
   }
 

@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "perifrac/core/error.hpp"
+#include "perifrac/io/write_fault.hpp"
 
 namespace fs = std::filesystem;
 
@@ -150,10 +151,17 @@ void CheckpointWriter::write_text(const std::string& name, std::string_view text
 std::uintmax_t CheckpointWriter::commit() {
   const hid_t file = file_;
   file_ = -1;
-  if (H5Fclose(file) < 0) {
+  // H5Fclose writes what HDF5 still buffers, so this is where a full disk shows; an injected
+  // fault (write_fault.hpp) fails here too.
+  const bool closed = H5Fclose(file) >= 0;
+  const bool injected = closed && write_fault_injected(path_);
+  if (!closed || injected) {
     std::error_code ignored;
     fs::remove(temp_, ignored);
-    throw std::runtime_error("cannot close the checkpoint '" + temp_ + "' (disk full?)");
+    throw std::runtime_error("cannot write the checkpoint '" + path_ + "': closing its temporary '" +
+                             temp_ + "' failed" +
+                             (injected ? " (injected by PERIFRAC_FAIL_WRITE)" : " (disk full?)") +
+                             "; the previous checkpoint, if any, is kept");
   }
   // fsync before the rename: a checkpoint is what a preempted run restarts from, so it must
   // survive the machine going down too, not only the process (unlike frames, atomic_file.cpp).

@@ -12,7 +12,8 @@
 //
 // Fault injection (tests): PERIFRAC_FAULT=checkpoint_write[:N] makes the N-th checkpoint
 // writer of the process (default the first) kill the process with SIGKILL halfway through
-// its datasets, as `kill -9` during a write would.
+// its datasets, as `kill -9` during a write would; PERIFRAC_FAIL_WRITE (write_fault.hpp)
+// makes commit() fail as a full disk would, leaving the previous checkpoint.
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
