@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstddef>
 
 #include "perifrac/app/commands.hpp"
 #include "perifrac/app/exit_codes.hpp"
@@ -17,8 +18,8 @@ namespace perifrac {
 namespace {
 
 template <int D>
-int check_dimension(const CaseSpec& spec) {
-  Simulation<D> sim(spec);
+int check_dimension(const CaseSpec& spec, std::size_t max_memory) {
+  Simulation<D> sim(spec, max_memory);
   // What the run's frames would reject (output.fields, the apertures' layers), `check`
   // rejects too, with the same message.
   FrameOutput<D>(sim, "", "").prepare();
@@ -78,7 +79,8 @@ int check_dimension(const CaseSpec& spec) {
 
 int check_command(const RunOptions& options) {
   return with_error_handling(options, [&](const CaseSpec& spec) {
-    return spec.dimension == 2 ? check_dimension<2>(spec) : check_dimension<3>(spec);
+    return spec.dimension == 2 ? check_dimension<2>(spec, options.max_memory)
+                               : check_dimension<3>(spec, options.max_memory);
   });
 }
 

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <string>
 
 #include "perifrac/app/commands.hpp"
 
@@ -24,6 +25,22 @@ int main(int argc, char** argv) {
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     command->add_option("--threads", options.threads, "OpenMP threads (default: all cores)")
         ->check(CLI::PositiveNumber);
+    // 1024-based units: 2G is 2 GiB, as free(1) and the message's GiB count. CLI11 applies
+    // the units first; the check then sees the bytes: "0G" is 0, and a "-5" without a unit
+    // is left as given ("-5G" wraps around and AsSizeValue reports an overflow).
+    const CLI::Validator positive_size(
+        [](std::string& size) {
+          const bool bad = size.empty() || size[0] == '-' ||
+                           size.find_first_not_of('0') == std::string::npos;
+          return bad ? std::string("a size above 0 is needed: bytes, or e.g. 2G, 512M")
+                     : std::string();
+        },
+        "");
+    command->add_option("--max-memory", options.max_memory,
+                        "refuse a case whose estimated memory exceeds SIZE (e.g. 2G, 512M, "
+                        "bytes; exit 2)")
+        ->transform(CLI::AsSizeValue(false))
+        ->check(positive_size);
   };
   CLI::App* run = app.add_subcommand("run", "run a case");
   add_common(run, false);

@@ -54,10 +54,13 @@ std::size_t available_memory() {
   return 0;
 }
 
-void refuse_oversized_case(const CaseSpec& spec, const LatticePlan& plan) {
+void refuse_oversized_case(const CaseSpec& spec, const LatticePlan& plan, std::size_t limit) {
   const MemoryEstimate e = estimate_memory(spec, plan);
   const double available = static_cast<double>(available_memory());
-  if (available <= 0 || e.bytes <= available) return;
+  // The tighter of the two bounds decides, and the message says which one it was.
+  const bool by_option = limit > 0 && (available <= 0 || static_cast<double>(limit) < available);
+  const double bound = by_option ? static_cast<double>(limit) : available;
+  if (bound <= 0 || e.bytes <= bound) return;
   std::size_t largest = 0;
   double most = -1;
   for (std::size_t b = 0; b < spec.bodies.size() && b < plan.bodies.size(); ++b) {
@@ -65,12 +68,21 @@ void refuse_oversized_case(const CaseSpec& spec, const LatticePlan& plan) {
     if (n > most) most = n, largest = b;
   }
   const SourceRef& where = spec.bodies[largest].source;
+  // KiB, MiB or GiB, the largest below the size: a small --max-memory does not read "0.0".
+  const auto size = [](double bytes) {
+    if (bytes < 1048576.0) return fmt::format("{:.1f} KiB", bytes / 1024.0);
+    if (bytes < 1073741824.0) return fmt::format("{:.1f} MiB", bytes / 1048576.0);
+    return fmt::format("{:.1f} GiB", bytes / 1073741824.0);
+  };
+  const std::string limit_text =
+      by_option ? fmt::format("the --max-memory limit of {} ({} bytes)", size(bound), limit)
+                : fmt::format("the {} available", size(bound));
   throw InputError(spec.file, where.line, where.column, where.key,
-                   fmt::format("the case would need about {:.1f} GiB (up to {:.3g} points, {:.3g} "
-                               "bonds; body '{}' the largest), more than the {:.1f} GiB available: "
-                               "coarsen a spacing or shrink a region",
-                               e.bytes / 1073741824.0, e.points, e.bonds / 2,
-                               spec.bodies[largest].name, available / 1073741824.0));
+                   fmt::format("the case would need about {} (up to {:.3g} points, {:.3g} "
+                               "bonds; body '{}' the largest), more than {}: "
+                               "coarsen a spacing or shrink a region{}",
+                               size(e.bytes), e.points, e.bonds / 2, spec.bodies[largest].name,
+                               limit_text, by_option ? ", or raise --max-memory" : ""));
 }
 
 }  // namespace perifrac

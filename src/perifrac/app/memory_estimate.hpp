@@ -20,7 +20,8 @@ MemoryEstimate estimate_memory(const CaseSpec& spec, const LatticePlan& plan);
 // Bytes the system can still give (MemAvailable of /proc/meminfo; 0 if unknown).
 std::size_t available_memory();
 
-// Throws InputError (at the largest body) when the estimate exceeds the available memory.
-void refuse_oversized_case(const CaseSpec& spec, const LatticePlan& plan);
+// Throws InputError (at the largest body), giving the estimate and the limit, when the
+// estimate exceeds the available memory or `limit` bytes (--max-memory; 0: none).
+void refuse_oversized_case(const CaseSpec& spec, const LatticePlan& plan, std::size_t limit = 0);
 
 }  // namespace perifrac

@@ -340,7 +340,7 @@ int run_dimension(const CaseSpec& spec, const RunOptions& options) {
   const std::string out = options.output_dir.empty() ? default_output_dir(options.case_path)
                                                      : options.output_dir;
   refuse_other_run(out, options.overwrite);  // before the set-up, which may take minutes
-  Simulation<D> sim(spec);
+  Simulation<D> sim(spec, options.max_memory);
   CaseRunner<D> runner(sim, out, fs::path(options.case_path).stem().string(), options.overwrite);
   return runner.run(resolved_case_yaml(spec));
 }
@@ -348,12 +348,12 @@ int run_dimension(const CaseSpec& spec, const RunOptions& options) {
 // run --restart DIR: the Simulation of the checkpoint's case (with the --set that may
 // change), its state restored, the output continued in DIR.
 template <int D>
-int restart_dimension(const RestartCase& restart) {
+int restart_dimension(const RestartCase& restart, const RunOptions& options) {
   std::unique_ptr<Simulation<D>> sim;
   OutputState output;
   {
     const CheckpointReader file(restart.checkpoint);
-    sim = std::make_unique<Simulation<D>>(restart.spec);
+    sim = std::make_unique<Simulation<D>>(restart.spec, options.max_memory);
     restore_checkpoint(*sim, file, output);
   }
   refuse_end_before_checkpoint(restart, sim->step_index(), sim->total_steps());
@@ -369,7 +369,8 @@ int run_command(const RunOptions& options) {
   if (!options.restart_dir.empty())
     return with_exit_codes([&] {
       const RestartCase restart = read_restart_case(options);
-      return restart.spec.dimension == 2 ? restart_dimension<2>(restart) : restart_dimension<3>(restart);
+      return restart.spec.dimension == 2 ? restart_dimension<2>(restart, options)
+                                         : restart_dimension<3>(restart, options);
     });
   return with_error_handling(options, [&](const CaseSpec& spec) {
     return spec.dimension == 2 ? run_dimension<2>(spec, options) : run_dimension<3>(spec, options);

@@ -47,9 +47,10 @@ double crack_flow_spacing(const CaseSpec& spec) {
 }  // namespace
 
 template <int D>
-Simulation<D>::Simulation(const CaseSpec& spec) : spec_(spec), solid_(laws_, D) {
+Simulation<D>::Simulation(const CaseSpec& spec, std::size_t memory_limit)
+    : spec_(spec), solid_(laws_, D) {
   lattice_plan_ = plan_lattices(spec_);
-  refuse_oversized_case(spec_, lattice_plan_);  // before anything large is allocated
+  refuse_oversized_case(spec_, lattice_plan_, memory_limit);  // before anything large is allocated
   laws_ = std::move(lattice_plan_.laws);  // solid_ holds laws_; the plan keeps the rest
   lattice_plan_.laws.clear();
   build_points();

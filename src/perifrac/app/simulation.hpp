@@ -4,6 +4,7 @@
 // app/run_case drives it and writes the output. Its step plans (step(), relax_step(),
 // the order of every phase of every medium and the sync points between them) are in
 // app/step_plan.cpp.
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,7 +48,9 @@ struct EnergyReport {
 template <int D>
 class Simulation {
  public:
-  explicit Simulation(const CaseSpec& spec);
+  // memory_limit: the bytes the case may need at most (--max-memory; 0: no limit but the
+  // machine's available memory); a case estimated above it is refused (memory_estimate.hpp).
+  explicit Simulation(const CaseSpec& spec, std::size_t memory_limit = 0);
 
   // Evaluates forces at the initial configuration; called once before step().
   void initialise();
