@@ -63,13 +63,15 @@ void FrameOutput<D>::write() {
   std::vector<double> xyz(count * 3, 0.0);
   for (std::size_t i = 0; i < count; ++i)
     for (int d = 0; d < D; ++d) xyz[3 * i + d] = points.position[i][d];
+  const long index = frames_;
   const Communicator& comm = Communicator::world();
   if (comm.distributed()) {  // each rank its piece, rank 0 the .pvtu that joins them
-    const std::string stem = fmt::format("{}_{:06d}", stem_, frames_++);
+    const std::string stem = fmt::format("{}_{:06d}", stem_, index);
     const FieldRegistry fields = selected_fields();
     write_vtu((fs::path(out_) / "frames" / fmt::format("{}_{}.vtu", stem, comm.rank())).string(),
               static_cast<long>(count), xyz, fields);
     comm.barrier();  // every piece on disk before the .pvtu names it
+    ++frames_;
     if (comm.root()) {
       std::vector<std::string> pieces;
       for (int r = 0; r < comm.size(); ++r) pieces.push_back(fmt::format("{}_{}.vtu", stem, r));
@@ -79,16 +81,17 @@ void FrameOutput<D>::write() {
     }
     return;
   }
-  const std::string name = fmt::format("frames/{}_{:06d}.vtu", stem_, frames_++);
+  const std::string name = fmt::format("frames/{}_{:06d}.vtu", stem_, index);
   write_vtu((fs::path(out_) / name).string(), static_cast<long>(count), xyz,
             selected_fields());
+  ++frames_;  // only once on disk: summary.json's frame count after a failed write
   pvd_.add(sim_.time(), name, 0);
   if (const auto* fluid = sim_.fluid()) {  // fluid points: a second file, part 1 of the timestep
     const auto& fp = fluid->points();
     std::vector<double> fxyz(fp.size() * 3, 0.0);
     for (std::size_t i = 0; i < fp.size(); ++i)
       for (int d = 0; d < D; ++d) fxyz[3 * i + d] = fp.position[i][d];
-    const std::string fname = fmt::format("frames/{}_fluid_{:06d}.vtu", stem_, frames_ - 1);
+    const std::string fname = fmt::format("frames/{}_fluid_{:06d}.vtu", stem_, index);
     write_vtu((fs::path(out_) / fname).string(), static_cast<long>(fp.size()), fxyz,
               fluid->output_fields());
     pvd_.add(sim_.time(), fname, 1);

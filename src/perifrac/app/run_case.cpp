@@ -131,8 +131,7 @@ void CaseRunner<D>::restore_output() {
   if (output.series_columns != series_->writer().columns())
     throw InputError(checkpoint_path(out_), 0, 0, "",
                      "the checkpoint's series.csv has other columns than this case writes");
-  series_->writer().restore_rows(output.series_rows);
-  series_->flush();  // drops the rows a killed run wrote after its checkpoint
+  series_->writer().restore_rows(output.series_rows);  // written by run(), where a failure is reported
   frames_.restore(output.frames, output.pvd);
   last_row_ = output.last_row;
   last_frame_ = output.last_frame;
@@ -311,7 +310,10 @@ int CaseRunner<D>::run(const std::string& resolved_yaml) {
   if (restart_) progress.resume_from(sim_.step_index());
   Ending ending = Ending::completed;
   try {
-    if (!restart_) sim_.initialise();  // a restart's forces are the checkpoint's
+    if (restart_)
+      series_->flush();  // drops the rows a killed run wrote after its checkpoint
+    else
+      sim_.initialise();  // a restart's forces are the checkpoint's
     ending = sim_.is_static() ? relax(progress) : advance(progress);
   } catch (const NumericalError& error) {
     fmt::print(stderr, "\nperifrac: error: {}\n", error.what());
@@ -319,8 +321,9 @@ int CaseRunner<D>::run(const std::string& resolved_yaml) {
     write_summary("failed", error.what(), progress.elapsed_seconds());
     return kExitNumerical;
   } catch (const std::exception& error) {
-    // Any other failure (a write, memory) still leaves a summary saying so, if it can be
-    // written; the exit code stays that of the error (exit_codes.hpp).
+    // Any other failure (a frame, series or checkpoint write, memory) still leaves a summary
+    // saying so, if it can be written; the exit code stays that of the error (exit_codes.hpp:
+    // 1 for a write).
     try {
       write_summary("failed", error.what(), progress.elapsed_seconds());
     } catch (const std::exception&) {
@@ -353,7 +356,7 @@ int run_dimension(const CaseSpec& spec, const RunOptions& options) {
   const std::string out = options.output_dir.empty() ? default_output_dir(options.case_path)
                                                      : options.output_dir;
   refuse_other_run(out, options.overwrite);  // before the set-up, which may take minutes
-  Simulation<D> sim(spec);
+  Simulation<D> sim(spec, options.max_memory);
   CaseRunner<D> runner(sim, out, fs::path(options.case_path).stem().string(), options.overwrite);
   return runner.run(resolved_case_yaml(spec));
 }
@@ -361,12 +364,12 @@ int run_dimension(const CaseSpec& spec, const RunOptions& options) {
 // run --restart DIR: the Simulation of the checkpoint's case (with the --set that may
 // change), its state restored, the output continued in DIR.
 template <int D>
-int restart_dimension(const RestartCase& restart) {
+int restart_dimension(const RestartCase& restart, const RunOptions& options) {
   std::unique_ptr<Simulation<D>> sim;
   OutputState output;
   {
     const CheckpointReader file(restart.checkpoint);
-    sim = std::make_unique<Simulation<D>>(restart.spec);
+    sim = std::make_unique<Simulation<D>>(restart.spec, options.max_memory);
     restore_checkpoint(*sim, file, output);
   }
   refuse_end_before_checkpoint(restart, sim->step_index(), sim->total_steps());
@@ -382,7 +385,8 @@ int run_command(const RunOptions& options) {
   if (!options.restart_dir.empty())
     return with_exit_codes([&] {
       const RestartCase restart = read_restart_case(options);
-      return restart.spec.dimension == 2 ? restart_dimension<2>(restart) : restart_dimension<3>(restart);
+      return restart.spec.dimension == 2 ? restart_dimension<2>(restart, options)
+                                         : restart_dimension<3>(restart, options);
     });
   return with_error_handling(options, [&](const CaseSpec& spec) {
     return spec.dimension == 2 ? run_dimension<2>(spec, options) : run_dimension<3>(spec, options);
