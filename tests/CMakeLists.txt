@@ -87,9 +87,15 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
            COMMAND /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/bench/cases/lps3d_cube.yaml
                    ${CMAKE_CURRENT_BINARY_DIR}/mpi_cube 2,3,4 --set time.steps=30)
+  # Checkpoint at 3 ranks, restart at 2 (and 1 -> 3, 2 -> 1): the straight serial run's hash.
+  add_test(NAME mpi_checkpoint_other_rank_count
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_restart.py $<TARGET_FILE:perifrac>
+                   ${CMAKE_SOURCE_DIR}/examples/plate_tension.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart
+                   1200 600 3:2 1:3 2:1)
   add_test(NAME mpi_refuses_fluid
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_refusal.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/dam_break_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_refusal fluids)
   set_tests_properties(mpi_identity_plate_crack mpi_identity_lammps_cube mpi_refuses_fluid
+                       mpi_checkpoint_other_rank_count
                        PROPERTIES LABELS mpi PROCESSORS 2)
 endif()

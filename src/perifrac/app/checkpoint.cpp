@@ -2,6 +2,11 @@
 // checks that a stored state fits the case it is restored into, and the output's state.
 #include "perifrac/app/checkpoint.hpp"
 
+#include <optional>
+
+#include "perifrac/app/rank_state.hpp"
+#include "perifrac/comm/communicator.hpp"
+
 #include <fmt/format.h>
 
 #include <cstring>
@@ -166,21 +171,41 @@ std::string text_hash(const std::string& text) {
 template <int D>
 std::uintmax_t write_checkpoint(const Simulation<D>& sim, const std::string& case_text,
                                 const OutputState& output, const std::string& path) {
-  CheckpointWriter file(path);
-  file.write_text("format/name", kCheckpointFormatName);
-  file.write_scalar<std::int64_t>("format/version", kCheckpointFormatVersion);
-  file.write_scalar<std::int64_t>("format/dimension", D);
-  file.write_text("format/perifrac_version", PERIFRAC_VERSION);
-  file.write_text("case/resolved_yaml", case_text);
-  file.write_text("case/hash", text_hash(case_text));
-  file.write_text("state_hash", state_hash(sim));
+  // A distributed run writes the file a serial run would (app/rank_state.hpp): rank 0
+  // writes what every rank gathers to it, in the same order of collectives on each rank.
+  const bool root = Communicator::world().root();
+  const std::string hash = state_hash(sim);
+  std::vector<std::int64_t> offset, partners;
+  if (sim.distributed())
+    gather_bonds(sim, offset, partners);
+  else {
+    offset = sim.bonds().offset;
+    partners = partner_ids(sim);
+  }
+  std::optional<CheckpointWriter> file;
+  if (root) {
+    file.emplace(path);
+    file->write_text("format/name", kCheckpointFormatName);
+    file->write_scalar<std::int64_t>("format/version", kCheckpointFormatVersion);
+    file->write_scalar<std::int64_t>("format/dimension", D);
+    file->write_text("format/perifrac_version", PERIFRAC_VERSION);
+    file->write_text("case/resolved_yaml", case_text);
+    file->write_text("case/hash", text_hash(case_text));
+    file->write_text("state_hash", hash);
+  }
   // The visitor only reads the state it is handed when writing.
-  WriteVisitor<D> writer(file);
-  const_cast<Simulation<D>&>(sim).visit_state(writer);
-  file.write("solid/bonds/offset", sim.bonds().offset);
-  file.write("solid/bonds/partner_id", partner_ids(sim));
-  write_output_state(file, output);
-  return file.commit();
+  std::optional<WriteVisitor<D>> writer;
+  if (root) writer.emplace(*file);
+  auto& state = const_cast<Simulation<D>&>(sim);
+  if (sim.distributed())
+    state.visit_state(*gathering_visitor<D>(sim, root ? &*writer : nullptr));
+  else
+    state.visit_state(*writer);
+  if (!root) return 0;
+  file->write("solid/bonds/offset", offset);
+  file->write("solid/bonds/partner_id", partners);
+  write_output_state(*file, output);
+  return file->commit();
 }
 
 CheckpointHeader read_checkpoint_header(const CheckpointReader& file) {
@@ -204,8 +229,52 @@ CheckpointHeader read_checkpoint_header(const CheckpointReader& file) {
   return header;
 }
 
+namespace {
+
+// A distributed run's share of a (whole-store) checkpoint: its points' ids and bond
+// partners must be those stored at their serial indices; then its rows are picked.
+template <int D>
+void restore_share(Simulation<D>& sim, const CheckpointReader& file) {
+  const std::vector<std::int64_t> stored_ids = file.read<std::int64_t>("solid/points/global_id");
+  const std::vector<std::int64_t> offset = file.read<std::int64_t>("solid/bonds/offset");
+  const std::vector<std::int64_t> partners = file.read<std::int64_t>("solid/bonds/partner_id");
+  const PointStore<D>& points = sim.points();
+  const BondFamilies& bonds = sim.bonds();
+  if (stored_ids.size() != static_cast<std::size_t>(sim.total_points()) ||
+      offset.size() != stored_ids.size() + 1 || static_cast<std::size_t>(offset.back()) != partners.size())
+    file.fail("solid/points/global_id", "the points differ from those this case builds (another case)");
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const long serial = sim.serial_index(k);
+    if (stored_ids[serial] != points.global_id[k])
+      file.fail("solid/points/global_id", "the points differ from those this case builds (another case)");
+    if (k >= points.owned) continue;
+    const std::int64_t from = offset[serial];
+    if (offset[serial + 1] - from != bonds.offset[k + 1] - bonds.offset[k])
+      file.fail("solid/bonds/partner_id", "the bonds differ from those this case builds");
+    for (std::int64_t b = bonds.offset[k]; b < bonds.offset[k + 1]; ++b)
+      if (partners[from + (b - bonds.offset[k])] != points.global_id[bonds.partner[b]])
+        file.fail("solid/bonds/partner_id", "the bonds differ from those this case builds");
+  }
+  ReadVisitor<D> reader(file);
+  sim.visit_state(*scattering_visitor<D>(sim, reader, offset));
+}
+
+}  // namespace
+
 template <int D>
 void restore_checkpoint(Simulation<D>& sim, const CheckpointReader& file, OutputState& output) {
+  if (sim.distributed()) {
+    restore_share(sim, file);
+    sim.restored();
+    const std::string stored_hash = file.read_text("state_hash");
+    const std::string restored_hash = state_hash(static_cast<const Simulation<D>&>(sim));
+    if (restored_hash != stored_hash)
+      throw InputError(file.path(), 0, 0, "",
+                       fmt::format("the restored state hashes to {}, the checkpoint says {}", restored_hash,
+                                   stored_hash));
+    read_output_state(file, output);
+    return;
+  }
   const std::vector<std::int64_t> ids = sim.points().global_id;
   const std::size_t owned = sim.points().owned;
   const std::vector<std::int64_t> offset = sim.bonds().offset;

@@ -7,6 +7,7 @@
 
 #include "perifrac/app/aperture_output.hpp"
 #include "perifrac/app/simulation.hpp"
+#include "perifrac/comm/communicator.hpp"
 #include "perifrac/io/vtu_writer.hpp"
 
 namespace perifrac {
@@ -28,7 +29,7 @@ class FrameOutput {
   // follows them; later frames on disk are overwritten as the run reaches them again).
   void restore(long frames, std::vector<PvdSeries::Frame> listed) {
     frames_ = frames;
-    pvd_.restore(std::move(listed));
+    if (Communicator::world().root()) pvd_.restore(std::move(listed));  // rank 0's file
   }
 
  private:

@@ -161,10 +161,12 @@ void CaseRunner<D>::checkpoint(const Progress& progress) {
 template <int D>
 void CaseRunner<D>::checkpoint_if_due(const Progress& progress) {
   const OutputSpec& output = sim_.spec().output;
-  if ((output.checkpoint_every > 0 && sim_.step_index() % output.checkpoint_every == 0) ||
-      (output.checkpoint_wall_seconds > 0 &&
-       progress.elapsed_seconds() - last_checkpoint_wall_ >= output.checkpoint_wall_seconds))
-    checkpoint(progress);
+  const bool by_steps = output.checkpoint_every > 0 && sim_.step_index() % output.checkpoint_every == 0;
+  // Each rank has its own clock: the ranks write together when any of them finds it due.
+  const bool by_clock = output.checkpoint_wall_seconds > 0 &&
+                        Communicator::world().any(progress.elapsed_seconds() - last_checkpoint_wall_ >=
+                                                  output.checkpoint_wall_seconds);
+  if (by_steps || by_clock) checkpoint(progress);
 }
 
 template <int D>
@@ -192,7 +194,7 @@ template <int D>
 void CaseRunner<D>::record_interruption(Progress& progress) {
   record(true);
   series_->flush();
-  if (!sim_.distributed()) checkpoint(progress);  // whatever checkpoint_every: to be continued
+  checkpoint(progress);  // whatever output.checkpoint_every: the run is to be continued
   const int signal = stop_signal();
   fmt::print(stderr, "\nperifrac: interrupted by {} at {} {} (t = {:.6g} s), wall {:.1f} s; output "
              "written up to it\n", signal == SIGINT ? "SIGINT" : "SIGTERM",

@@ -31,8 +31,6 @@ void refuse_undistributed_features(const CaseSpec& spec, int ranks) {
   if (spec.coupling.crack_flow == CouplingSpec::CrackFlow::lubrication)
     refuse("coupling.crack_flow", "the crack flow");
   if (!spec.apertures.empty()) refuse("apertures", "an aperture profile");
-  if (spec.output.checkpoint_every > 0 || spec.output.checkpoint_wall_seconds > 0)
-    refuse("output.checkpoint_every", "a checkpoint");
   for (const auto& [name, material] : spec.materials)
     if (material.model == SolidModel::correspondence)
       refuse("materials." + name + ".model", "a correspondence material");
