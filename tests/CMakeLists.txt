@@ -92,10 +92,20 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_restart.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/plate_tension.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart
                    1200 600 3:2 1:3 2:1)
+  # The static solver (exact global sums in the relaxation) with symmetry planes (each rank
+  # makes the mirror images it holds): Sneddon's crack, and its checkpoints across rank counts.
+  add_test(NAME mpi_identity_sneddon_static
+           COMMAND /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac>
+                   ${CMAKE_SOURCE_DIR}/examples/sneddon_crack.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_sneddon 2,3,4 --unset apertures)
+  add_test(NAME mpi_checkpoint_static_mirrors
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_restart.py $<TARGET_FILE:perifrac>
+                   ${CMAKE_SOURCE_DIR}/examples/sneddon_crack.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart_static
+                   400 200 3:2 3:1 1:2 -- --unset apertures --set time.tolerance=1e-12)
   add_test(NAME mpi_refuses_fluid
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_refusal.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/dam_break_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_refusal fluids)
   set_tests_properties(mpi_identity_plate_crack mpi_identity_lammps_cube mpi_refuses_fluid
-                       mpi_checkpoint_other_rank_count
+                       mpi_checkpoint_other_rank_count mpi_identity_sneddon_static mpi_checkpoint_static_mirrors
                        PROPERTIES LABELS mpi PROCESSORS 2)
 endif()

@@ -2,8 +2,10 @@
 """A checkpoint written at one rank count restarts at another (issue 21): the run continued
 from it ends with the state_hash and series.csv of the uninterrupted serial run.
 
-usage: check_rank_restart.py PERIFRAC CASE WORKDIR STEPS SPLIT WRITE_RANKS:RESTART_RANKS ...
+usage: check_rank_restart.py PERIFRAC CASE WORKDIR STEPS SPLIT WRITE_RANKS:RESTART_RANKS ... [-- ARGS]
   e.g. 3:2 (checkpoint at 3 ranks, restart at 2), 1:3, 2:1; rank count 1 runs without mpirun.
+  ARGS go to every run (e.g. --unset apertures). A static case (time.solver: static) counts
+  iterations: STEPS and SPLIT set time.max_iterations.
 """
 import json
 import os
@@ -15,7 +17,7 @@ import sys
 def run(ranks, args, env):
     prefix = [] if ranks == 1 else ["mpirun", "-np", str(ranks), "--oversubscribe"]
     result = subprocess.run(prefix + args, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    if result.returncode != 0:
+    if result.returncode not in (0, 4):  # 4: a static run stopped at max_iterations, as asked
         sys.exit(f"FAIL: {' '.join(prefix + args)} exited {result.returncode}:\n{result.stdout[-3000:]}")
 
 
@@ -28,22 +30,28 @@ def outcome(out):
 
 def main():
     perifrac, case, work, steps, split = sys.argv[1:6]
-    pairs = [tuple(int(n) for n in pair.split(":")) for pair in sys.argv[6:]]
+    rest = sys.argv[6:]
+    extra = rest[rest.index("--") + 1:] if "--" in rest else []
+    rest = rest[:rest.index("--")] if "--" in rest else rest
+    pairs = [tuple(int(n) for n in pair.split(":")) for pair in rest]
+    with open(case) as f:
+        count = "time.max_iterations" if "solver: static" in f.read() else "time.steps"
     env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     straight = os.path.join(work, "straight")
-    run(1, [perifrac, "run", case, "-o", straight, "--set", f"time.steps={steps}",
-            "--set", f"output.series_every={split}"], env)
+    run(1, [perifrac, "run", case, "-o", straight, "--set", f"{count}={steps}",
+            "--set", f"output.series_every={split}"] + extra, env)
     reference, reference_series = outcome(straight)
     print(f"straight serial run: state_hash {reference['state_hash']}, broken bonds {reference['broken_bonds']}")
     failed = False
     for write, restart in pairs:
         out = os.path.join(work, f"write_{write}_restart_{restart}")
-        run(write, [perifrac, "run", case, "-o", out, "--set", f"time.steps={split}",
-                    "--set", f"output.series_every={split}", "--set", f"output.checkpoint_every={split}"], env)
+        run(write, [perifrac, "run", case, "-o", out, "--set", f"{count}={split}",
+                    "--set", f"output.series_every={split}", "--set", f"output.checkpoint_every={split}"] + extra,
+            env)
         halfway, _ = outcome(out)
-        run(restart, [perifrac, "run", "--restart", out, "--set", f"time.steps={steps}"], env)
+        run(restart, [perifrac, "run", "--restart", out, "--set", f"{count}={steps}"], env)
         summary, series = outcome(out)
         same = summary["state_hash"] == reference["state_hash"]
         print(f"checkpoint at {write} rank(s), step {halfway['steps']} (hash {halfway['state_hash']}); "

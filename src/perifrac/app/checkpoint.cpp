@@ -240,7 +240,7 @@ void restore_share(Simulation<D>& sim, const CheckpointReader& file) {
   const std::vector<std::int64_t> partners = file.read<std::int64_t>("solid/bonds/partner_id");
   const PointStore<D>& points = sim.points();
   const BondFamilies& bonds = sim.bonds();
-  if (stored_ids.size() != static_cast<std::size_t>(sim.total_points()) ||
+  if (stored_ids.size() != static_cast<std::size_t>(sim.whole_points()) ||
       offset.size() != stored_ids.size() + 1 || static_cast<std::size_t>(offset.back()) != partners.size())
     file.fail("solid/points/global_id", "the points differ from those this case builds (another case)");
   for (std::size_t k = 0; k < points.size(); ++k) {

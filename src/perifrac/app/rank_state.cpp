@@ -5,37 +5,49 @@
 #include <string>
 
 #include "perifrac/comm/communicator.hpp"
+#include "perifrac/model/field_arrays.hpp"
 
 namespace perifrac {
 
 namespace {
 
-// Rank 0: the rows `local[0, owned)` of every rank, at their serial indices (a whole store
-// of `total` rows). Each rank sends its serial indices, then its rows' bytes.
+// Rank 0: the rows of every rank at their serial indices (a whole store of
+// sim.whole_points() rows): each rank's owned rows, and the mirror images it holds (the
+// same bits on every rank that holds one). `received` marks the rows some rank sent.
+// With `owned_only` (an array of the owned points alone, as the relaxation's), the images
+// are not sent and the whole array has sim.total_points() rows.
 template <typename T, int D>
-std::vector<T> gather_rows(const std::vector<T>& local, const Simulation<D>& sim) {
+std::vector<T> gather_rows(const std::vector<T>& local, const Simulation<D>& sim,
+                           std::vector<std::uint8_t>* received = nullptr, bool owned_only = false) {
   const Communicator& comm = Communicator::world();
-  const std::size_t owned = sim.real_points();
-  std::vector<char> bytes(owned * (sizeof(std::int64_t) + sizeof(T)));
-  for (std::size_t k = 0; k < owned; ++k) {
-    const std::int64_t serial = sim.serial_index(k);
-    std::memcpy(bytes.data() + k * sizeof(std::int64_t), &serial, sizeof serial);
-    std::memcpy(bytes.data() + owned * sizeof(std::int64_t) + k * sizeof(T),
-                static_cast<const void*>(&local[k]), sizeof(T));
+  std::vector<std::size_t> rows;  // local rows to send
+  for (std::size_t k = 0; k < local.size(); ++k)
+    if (k < sim.real_points() || (!owned_only && sim.serial_index(k) >= sim.total_points())) rows.push_back(k);
+  const std::size_t count = rows.size();
+  std::vector<char> bytes(count * (sizeof(std::int64_t) + sizeof(T)));
+  for (std::size_t m = 0; m < count; ++m) {
+    const std::int64_t serial = sim.serial_index(rows[m]);
+    std::memcpy(bytes.data() + m * sizeof(std::int64_t), &serial, sizeof serial);
+    std::memcpy(bytes.data() + count * sizeof(std::int64_t) + m * sizeof(T),
+                static_cast<const void*>(&local[rows[m]]), sizeof(T));
   }
   std::vector<T> whole;
   if (!comm.root()) {
     comm.gather(bytes);
     return whole;
   }
-  whole.assign(static_cast<std::size_t>(sim.total_points()), local.empty() ? T{} : local.front());
+  // Rows no rank sends (an image no bond reaches) are zero: no family, no state that a
+  // step reads (its sources remake it at the first sync).
+  whole.assign(static_cast<std::size_t>(owned_only ? sim.total_points() : sim.whole_points()), zero_of<T>());
+  if (received) received->assign(whole.size(), 0);
   for (const std::vector<char>& part : comm.gather(bytes)) {
-    const std::size_t rows = part.size() / (sizeof(std::int64_t) + sizeof(T));
-    for (std::size_t k = 0; k < rows; ++k) {
+    const std::size_t n = part.size() / (sizeof(std::int64_t) + sizeof(T));
+    for (std::size_t m = 0; m < n; ++m) {
       std::int64_t serial = 0;
-      std::memcpy(&serial, part.data() + k * sizeof(std::int64_t), sizeof serial);
-      std::memcpy(static_cast<void*>(&whole[serial]), part.data() + rows * sizeof(std::int64_t) + k * sizeof(T),
+      std::memcpy(&serial, part.data() + m * sizeof(std::int64_t), sizeof serial);
+      std::memcpy(static_cast<void*>(&whole[serial]), part.data() + n * sizeof(std::int64_t) + m * sizeof(T),
                   sizeof(T));
+      if (received) (*received)[serial] = 1;
     }
   }
   return whole;
@@ -47,9 +59,11 @@ template <typename T, int D>
 std::vector<T> gather_families(const std::vector<T>& per_bond, const Simulation<D>& sim,
                                std::vector<std::int64_t>* whole_offset = nullptr) {
   const BondFamilies& bonds = sim.bonds();
-  std::vector<std::int64_t> sizes(sim.real_points());
-  for (std::size_t k = 0; k < sizes.size(); ++k) sizes[k] = bonds.offset[k + 1] - bonds.offset[k];
-  const std::vector<std::int64_t> whole_sizes = gather_rows(sizes, sim);
+  // Every held point's family size (ghosts and images: 0, as in the serial store's images).
+  std::vector<std::int64_t> held_sizes(bonds.points());
+  for (std::size_t k = 0; k < held_sizes.size(); ++k) held_sizes[k] = bonds.offset[k + 1] - bonds.offset[k];
+  const std::vector<std::int64_t> whole_sizes = gather_rows(held_sizes, sim);
+  std::vector<std::int64_t> sizes(held_sizes.begin(), held_sizes.begin() + static_cast<long>(sim.real_points()));
   // The family entries as rows of one point each would be ragged: send (serial, count,
   // entries) records instead.
   std::vector<char> bytes;
@@ -81,6 +95,8 @@ std::vector<T> gather_families(const std::vector<T>& per_bond, const Simulation<
 }
 
 bool is_point_array(const std::string& name) { return name.rfind("solid/points/", 0) == 0; }
+// Arrays of the owned points alone (empty until the relaxation's first iteration).
+bool is_owned_array(const std::string& name) { return name.rfind("relaxation/", 0) == 0; }
 
 template <int D>
 class GatheringVisitor final : public StateVisitor<D> {
@@ -88,7 +104,15 @@ class GatheringVisitor final : public StateVisitor<D> {
   GatheringVisitor(const Simulation<D>& sim, StateVisitor<D>* file) : sim_(sim), file_(file) {}
   void array(const std::string& n, std::vector<double>& v) override { pass(n, v); }
   void array(const std::string& n, std::vector<float>& v) override { pass(n, v); }
-  void array(const std::string& n, std::vector<std::int64_t>& v) override { pass(n, v); }
+  void array(const std::string& n, std::vector<std::int64_t>& v) override {
+    if (n != "solid/points/global_id") return pass(n, v);
+    // An image no rank holds (no bond reaches it) keeps the id the serial store gives it.
+    std::vector<std::uint8_t> received;
+    std::vector<std::int64_t> whole = gather_rows(v, sim_, &received);
+    for (std::size_t i = 0; i < whole.size(); ++i)
+      if (!received.empty() && !received[i]) whole[i] = -1 - static_cast<std::int64_t>(i - sim_.total_points());
+    if (file_) file_->array(n, whole);
+  }
   void array(const std::string& n, std::vector<std::int32_t>& v) override { pass(n, v); }
   void array(const std::string& n, std::vector<std::uint8_t>& v) override {
     if (n == "solid/bonds/intact") {
@@ -111,9 +135,13 @@ class GatheringVisitor final : public StateVisitor<D> {
  private:
   template <typename T>
   void pass(const std::string& name, std::vector<T>& values) {
-    if (!is_point_array(name))  // the distributed run holds no other arrays (Simulation refuses them)
+    if (!is_point_array(name) && !is_owned_array(name))  // Simulation refuses the others
       throw std::logic_error("a distributed checkpoint met the array " + name);
-    std::vector<T> whole = gather_rows(values, sim_);
+    if (is_owned_array(name) && values.empty()) {  // the same on every rank
+      if (file_) file_->array(name, values);
+      return;
+    }
+    std::vector<T> whole = gather_rows(values, sim_, nullptr, is_owned_array(name));
     if (file_) file_->array(name, whole);
   }
   const Simulation<D>& sim_;
@@ -160,7 +188,15 @@ class ScatteringVisitor final : public StateVisitor<D> {
   void pick(const std::string& name, std::vector<T>& values) {
     std::vector<T> whole;
     file_.array(name, whole);
-    if (whole.size() != static_cast<std::size_t>(sim_.total_points()))
+    if (is_owned_array(name)) {
+      if (whole.empty()) {
+        values.clear();
+        return;
+      }
+      values.resize(sim_.real_points(), whole.front());
+    }
+    const long rows = is_owned_array(name) ? sim_.total_points() : sim_.whole_points();
+    if (whole.size() != static_cast<std::size_t>(rows))
       throw std::runtime_error(name + ": the checkpoint holds another number of points");
     for (std::size_t k = 0; k < values.size(); ++k) values[k] = whole[sim_.serial_index(k)];  // ghosts too
   }

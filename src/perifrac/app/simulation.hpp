@@ -100,6 +100,8 @@ class Simulation {
   long serial_index(std::size_t i) const {
     return serial_index_.empty() ? static_cast<long>(i) : static_cast<long>(serial_index_[i]);
   }
+  // The points of the whole (one-rank) store: the real ones and the mirror images.
+  long whole_points() const { return distributed() ? whole_points_ : static_cast<long>(points_.size()); }
   // Ghost points this rank sends per exchange (0 on one rank).
   std::size_t halo_points_sent() const { return halo_points_sent_; }
   // Reaction of a constrained boundary over every rank's points (collective).
@@ -188,6 +190,7 @@ class Simulation {
   long broken_halves_ = 0;
   std::vector<Index> serial_index_;   // distributed runs: local point -> whole store
   std::size_t halo_points_sent_ = 0;
+  long whole_points_ = 0;
   double max_damage_ = 0;             // distributed runs: every rank's, after each evaluation
   double external_work_ = 0;
   double last_power_ = 0;

@@ -26,8 +26,6 @@ void refuse_undistributed_features(const CaseSpec& spec, int ranks) {
   };
   if (!spec.fluids.empty()) refuse("fluids", "a fluid");
   if (spec.contact.enabled) refuse("contact", "contact");
-  if (spec.time.solver == SolverKind::static_relaxation) refuse("time.solver", "the static solver");
-  if (!spec.symmetry_planes.empty()) refuse("symmetry_planes", "a symmetry plane");
   if (spec.coupling.crack_flow == CouplingSpec::CrackFlow::lubrication)
     refuse("coupling.crack_flow", "the crack flow");
   if (!spec.apertures.empty()) refuse("apertures", "an aperture profile");
@@ -42,14 +40,33 @@ template <int D>
 void Simulation<D>::distribute() {
   const Communicator& comm = Communicator::world();
   refuse_undistributed_features(spec_, comm.size());
+  whole_points_ = static_cast<long>(points_.size());
   const std::vector<int> owner = partition_points(points_, bonds_, comm);
-  RankShare share = share_points({&bonds_, &precrack_cut_}, owner, comm.rank(), comm.size());
+  std::vector<Index> source_of;  // mirror images: their immediate sources
+  if (!mirrors_.empty()) {
+    source_of.assign(points_.size(), -1);
+    for (const auto& [image, source] : mirrors_.sources()) source_of[image] = source;
+  }
+  RankShare share = share_points({&bonds_, &precrack_cut_}, owner, comm.rank(), comm.size(), source_of);
+  // The images' roots and reflections, renumbered (reflection_signs numbers the images of
+  // the whole store).
+  const std::vector<std::pair<Index, Index>> roots = mirrors_.roots();
+  const std::vector<Vec<D>> signs = mirrors_.reflection_signs();
+  std::vector<std::pair<Index, Index>> local_roots;
+  std::vector<Vec<D>> local_signs;
+  for (std::size_t k = 0; k < roots.size(); ++k)
+    if (share.local_of_whole[roots[k].first] >= 0) {
+      local_roots.emplace_back(share.local_of_whole[roots[k].first], share.local_of_whole[roots[k].second]);
+      local_signs.push_back(signs[k]);
+    }
+  solid_.set_mirrors(std::move(local_roots), std::move(local_signs));
+  mirrors_.keep_share(share.local_of_whole, share.owned);
   boundaries_.keep_owned(share.local_of_whole, share.owned);
   keep_share(points_, bonds_, share);
   keep_share(precrack_cut_, share);
   serial_index_ = share.whole_of_local;
   halo_points_sent_ = share.halo.sent_points();
-  sync_ = std::make_unique<RankSync<D>>(comm, std::move(share.halo));
+  sync_ = std::make_unique<RankSync<D>>(comm, std::move(share.halo), mirrors_);
 }
 
 template <int D>

@@ -1,5 +1,7 @@
 #include "perifrac/bc/mirror_layers.hpp"
 
+#include <stdexcept>
+
 #include <cmath>
 
 namespace perifrac {
@@ -79,6 +81,29 @@ std::vector<Vec<D>> MirrorLayers<D>::reflection_signs() const {
     out.push_back(sign);
   }
   return out;
+}
+
+template <int D>
+std::vector<std::pair<Index, Index>> MirrorLayers<D>::sources() const {
+  std::vector<std::pair<Index, Index>> out;
+  for (const Image& image : images_) out.emplace_back(image.point, image.source);
+  return out;
+}
+
+template <int D>
+void MirrorLayers<D>::keep_share(const std::vector<Index>& local_of_whole, std::size_t owned) {
+  std::vector<Image> kept;
+  for (Image image : images_) {
+    if (local_of_whole[image.point] < 0) continue;
+    image.point = local_of_whole[image.point];
+    image.source = local_of_whole[image.source];
+    image.root = local_of_whole[image.root];
+    if (image.source < 0 || image.root < 0)
+      throw std::logic_error("a rank holds a mirror image without its source and root");
+    kept.push_back(image);
+  }
+  images_ = std::move(kept);
+  real_count_ = owned;
 }
 
 template class MirrorLayers<2>;

@@ -27,6 +27,12 @@ class MirrorLayers {
   // Per image (order of roots()): the diagonal of the reflection R that maps its root to
   // it (-1 on every axis reflected an odd number of times), for tensor states (R A R).
   std::vector<Vec<D>> reflection_signs() const;
+  // (image, its immediate source) pairs, in creation order: what an image's state is made from.
+  std::vector<std::pair<Index, Index>> sources() const;
+  // A distributed run's share (sync/rank_share.hpp): keeps the images held on this rank,
+  // renumbered (their sources and roots are held too); `owned` its real points. Call
+  // reflection_signs() before: it numbers images by creation on the whole store.
+  void keep_share(const std::vector<Index>& local_of_whole, std::size_t owned);
   bool empty() const { return images_.empty(); }
   std::size_t real_count() const { return real_count_; }
 

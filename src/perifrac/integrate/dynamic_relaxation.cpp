@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "perifrac/core/ordered_sum.hpp"
+#include "perifrac/comm/communicator.hpp"
+#include "perifrac/core/exact_sum.hpp"
 
 namespace perifrac {
 
@@ -16,21 +17,24 @@ bool relaxes(std::uint8_t flags) { return !(flags & (kRigid | kFictitious)); }
 
 template <int D>
 Residual static_residual(const PointStore<D>& points) {
-  // Ordered sums: the residual decides when the iterations stop, so it must not depend on
-  // the thread count (core/ordered_sum.hpp).
-  const auto [force2, load2] = ordered_sums<2>(static_cast<long>(points.owned), [&](long i, auto& sum) {
-    if (!relaxes(points.flags[i])) return;
+  // Exact sums (core/exact_sum.hpp): the residual decides when the iterations stop, so it
+  // must not depend on the thread count or, in a distributed run, on the ranks.
+  ExactSum force2, load2;
+  for (std::size_t i = 0; i < points.owned; ++i) {
+    if (!relaxes(points.flags[i])) continue;
     const double v = points.volume[i];
     for (int d = 0; d < D; ++d) {
       if (points.flags[i] & fixed_flag(d)) {
-        sum[1] += std::pow(points.internal_force[i][d] * v, 2);  // the support's reaction
+        load2.add(std::pow(points.internal_force[i][d] * v, 2));  // the support's reaction
       } else {
-        sum[0] += std::pow(points.force[i][d] * v, 2);
-        sum[1] += std::pow((points.force[i][d] - points.internal_force[i][d]) * v, 2);
+        force2.add(std::pow(points.force[i][d] * v, 2));
+        load2.add(std::pow((points.force[i][d] - points.internal_force[i][d]) * v, 2));
       }
     }
-  });
-  return {std::sqrt(force2), std::sqrt(load2)};
+  }
+  Communicator::world().sum(force2);
+  Communicator::world().sum(load2);
+  return {std::sqrt(force2.value()), std::sqrt(load2.value())};
 }
 
 double relative_residual(const Residual& r, double initial_force_norm) {
@@ -63,18 +67,23 @@ void DynamicRelaxation<D>::update_velocity(PointStore<D>& points) {
   // Local stiffness along the last step, K_ii = -(F^n - F^{n-1}) / (lambda V^{n-1/2}),
   // and its Rayleigh quotient with the displacement u^n: c = 2 sqrt(u K u / u u), the
   // critical damping of the lowest mode the iterate currently excites.
-  // Ordered sums (core/ordered_sum.hpp): the damping is state, the same for any thread count.
-  const auto [numerator, denominator] = ordered_sums<2>(n, [&](long i, auto& sum) {
-    if (!relaxes(points.flags[i]) || lambda_[i] <= 0) return;
+  // Exact sums (core/exact_sum.hpp): the damping is state, the same for any thread count
+  // and any number of ranks.
+  ExactSum numerator_sum, denominator_sum;
+  for (long i = 0; i < n; ++i) {
+    if (!relaxes(points.flags[i]) || lambda_[i] <= 0) continue;
     const Vec<D> u = points.position[i] - points.reference[i];
     for (int d = 0; d < D; ++d) {
       const double v = points.velocity[i][d];
       if (v == 0) continue;  // held, or not moving: no stiffness seen along this component
       const double k = -(points.force[i][d] - previous_force_[i][d]) / (lambda_[i] * v);
-      sum[0] += u[d] * k * u[d];
-      sum[1] += u[d] * u[d];
+      numerator_sum.add(u[d] * k * u[d]);
+      denominator_sum.add(u[d] * u[d]);
     }
-  });
+  }
+  Communicator::world().sum(numerator_sum);
+  Communicator::world().sum(denominator_sum);
+  const double numerator = numerator_sum.value(), denominator = denominator_sum.value();
   const double quotient = denominator > 0 ? numerator / denominator : 0.0;
   // A negative quotient (softening along the step) or an estimate beyond the stability
   // bound of the unit step (c = 2) falls back to the nearest admissible value.

@@ -69,8 +69,8 @@ template <int D>
 std::vector<int> partition_points(const PointStore<D>& points, const BondFamilies& bonds,
                                   const Communicator& comm) {
   const std::size_t n = points.owned;
-  std::vector<int> owner(points.size(), 0);
-  if (!comm.distributed()) return owner;
+  if (!comm.distributed()) return std::vector<int>(points.size(), 0);
+  std::vector<int> owner(points.size(), -1);  // mirror images [owned, size()): nobody's
   float version = 0;
   int argc = 0;
   check(Zoltan_Initialize(argc, nullptr, &version), "initialisation");

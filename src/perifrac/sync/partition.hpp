@@ -12,8 +12,9 @@
 
 namespace perifrac {
 
-// The owner of each point of `points` (every rank holds the same whole store at set-up);
-// all 0 on one rank. Collective.
+// The owner of each point of `points` (every rank holds the same whole store at set-up;
+// its real points [0, owned) are partitioned, its mirror images get -1); all 0 on one
+// rank. Collective.
 template <int D>
 std::vector<int> partition_points(const PointStore<D>& points, const BondFamilies& bonds,
                                   const Communicator& comm);

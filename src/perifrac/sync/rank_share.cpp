@@ -5,43 +5,55 @@
 
 namespace perifrac {
 
+namespace {
+
+// The points rank q holds: its own, the far ends of their families, and the sources of the
+// images among them (mirror images, owner -1, made on each rank that needs them from their
+// source; an image's source has a lower index, so one descending sweep closes the chains).
+std::vector<std::uint8_t> held_by(int q, const std::vector<const BondFamilies*>& families,
+                                  const std::vector<int>& owner, const std::vector<Index>& source_of) {
+  const std::size_t n = owner.size();
+  std::vector<std::uint8_t> held(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (owner[i] != q) continue;
+    held[i] = 1;
+    for (const BondFamilies* bonds : families)
+      if (bonds->points() > i)
+        for (std::int64_t b = bonds->offset[i]; b < bonds->offset[i + 1]; ++b) held[bonds->partner[b]] = 1;
+  }
+  for (std::size_t k = n; k-- > 0;)
+    if (held[k] && !source_of.empty() && source_of[k] >= 0) held[source_of[k]] = 1;
+  return held;
+}
+
+}  // namespace
+
 RankShare share_points(const std::vector<const BondFamilies*>& families, const std::vector<int>& owner,
-                       int rank, int ranks) {
+                       int rank, int ranks, const std::vector<Index>& source_of) {
   const std::size_t n = owner.size();
   RankShare share;
   share.local_of_whole.assign(n, -1);
-  std::vector<std::uint8_t> ghost(n, 0);
-  // What each other rank needs of this one: the partners, owned here, of its points.
-  std::vector<std::vector<Index>> needed_by(static_cast<std::size_t>(ranks));
-  for (const BondFamilies* bonds : families) {
-    if (bonds->points() == 0) continue;  // no precracks
-    for (std::size_t i = 0; i < n; ++i) {
-      const int q = owner[i];
-      for (std::int64_t b = bonds->offset[i]; b < bonds->offset[i + 1]; ++b) {
-        const Index j = bonds->partner[b];
-        if (q == rank && owner[j] != rank) ghost[j] = 1;
-        if (q != rank && owner[j] == rank) needed_by[q].push_back(j);
-      }
-    }
-  }
+  const std::vector<std::uint8_t> mine = held_by(rank, families, owner, source_of);
   for (std::size_t i = 0; i < n; ++i)
     if (owner[i] == rank) share.whole_of_local.push_back(static_cast<Index>(i));
   share.owned = share.whole_of_local.size();
   for (std::size_t i = 0; i < n; ++i)
-    if (ghost[i]) share.whole_of_local.push_back(static_cast<Index>(i));
+    if (mine[i] && owner[i] != rank) share.whole_of_local.push_back(static_cast<Index>(i));
   for (std::size_t k = 0; k < share.whole_of_local.size(); ++k)
     share.local_of_whole[share.whole_of_local[k]] = static_cast<Index>(k);
 
+  // What each other rank holds of this one's points, and the reverse, both in whole order.
+  // (Every rank builds the whole store at set-up, so each can tell what the others hold:
+  // O(ranks x bonds) at set-up, no exchange of index lists.)
   for (int q = 0; q < ranks; ++q) {
     if (q == rank) continue;
-    std::vector<Index>& send = needed_by[q];
-    std::sort(send.begin(), send.end());
-    send.erase(std::unique(send.begin(), send.end()), send.end());
-    std::vector<Index> receive;  // this rank's ghosts that q owns, in whole order
+    const std::vector<std::uint8_t> theirs = held_by(q, families, owner, source_of);
+    std::vector<Index> send, receive;
+    for (std::size_t i = 0; i < n; ++i)
+      if (theirs[i] && owner[i] == rank) send.push_back(share.local_of_whole[i]);
     for (std::size_t k = share.owned; k < share.whole_of_local.size(); ++k)
       if (owner[share.whole_of_local[k]] == q) receive.push_back(static_cast<Index>(k));
     if (send.empty() && receive.empty()) continue;
-    for (Index& i : send) i = share.local_of_whole[i];
     share.halo.ranks.push_back(q);
     share.halo.send.push_back(std::move(send));
     share.halo.receive.push_back(std::move(receive));

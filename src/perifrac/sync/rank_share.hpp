@@ -39,8 +39,11 @@ struct RankShare {
 // From the whole store's families (every rank builds the same at set-up: the bonds, and the
 // bond shares the precracks cut, whose far ends the crack opening reads) and the owner of
 // every point.
+// Mirror images (symmetry planes) have owner -1 and their immediate source in `source_of`
+// (-1 for real points; empty without images): a rank holds the images its bonds reach,
+// with their sources and roots, and makes them itself (MirrorSync after the exchange).
 RankShare share_points(const std::vector<const BondFamilies*>& families, const std::vector<int>& owner,
-                       int rank, int ranks);
+                       int rank, int ranks, const std::vector<Index>& source_of = {});
 
 // Keeps only the share: the store becomes owned + ghosts (owned = share.owned), the bonds
 // the owned points' families with their partners renumbered; ghosts have no family (their

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <vector>
 
+#include "perifrac/bc/mirror_layers.hpp"
 #include "perifrac/comm/communicator.hpp"
 #include "perifrac/sync/ghost_sync.hpp"
 #include "perifrac/sync/rank_share.hpp"
@@ -30,15 +31,25 @@ void exchange_ghosts(const Communicator& comm, const HaloPlan& plan, std::vector
                   sizeof(T));
 }
 
+// The exchange first, then the mirror images this rank holds (made from their sources,
+// which the exchange has just brought up to date).
 template <int D>
 class RankSync final : public GhostSync<D> {
  public:
-  RankSync(const Communicator& comm, HaloPlan plan) : comm_(comm), plan_(std::move(plan)) {}
-  void positions(PointStore<D>& points) override { exchange_ghosts(comm_, plan_, points.position); }
-  void velocities(PointStore<D>& points) override { exchange_ghosts(comm_, plan_, points.velocity); }
+  RankSync(const Communicator& comm, HaloPlan plan, const MirrorLayers<D>& mirrors)
+      : comm_(comm), plan_(std::move(plan)), mirrors_(mirrors) {}
+  void positions(PointStore<D>& points) override {
+    exchange_ghosts(comm_, plan_, points.position);
+    mirrors_.update_positions(points);
+  }
+  void velocities(PointStore<D>& points) override {
+    exchange_ghosts(comm_, plan_, points.velocity);
+    mirrors_.update_velocities(points);
+  }
   void solid_state(PointStore<D>& points, SolidForces<D>& solid) override {
     exchange_ghosts(comm_, plan_, points.dilatation);
     solid.for_each_partner_state([this](std::vector<double>& values) { exchange_ghosts(comm_, plan_, values); });
+    solid.copy_state_to_images(points);
   }
   void damage(PointStore<D>& points) override { exchange_ghosts(comm_, plan_, points.damage); }
   // Distributed runs hold no fluid yet (Simulation refuses it).
@@ -48,6 +59,7 @@ class RankSync final : public GhostSync<D> {
  private:
   const Communicator& comm_;
   HaloPlan plan_;
+  const MirrorLayers<D>& mirrors_;
 };
 
 }  // namespace perifrac
