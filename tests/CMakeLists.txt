@@ -102,10 +102,14 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_restart.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/sneddon_crack.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart_static
                    400 200 3:2 3:1 1:2 -- --unset apertures --set time.tolerance=1e-12)
+  add_test(NAME mpi_overwrite_removes_pieces
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_overwrite.py $<TARGET_FILE:perifrac>
+                   ${CMAKE_SOURCE_DIR}/examples/plate_tension.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_overwrite)
   add_test(NAME mpi_refuses_fluid
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_refusal.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/dam_break_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_refusal fluids)
   set_tests_properties(mpi_identity_plate_crack mpi_identity_lammps_cube mpi_refuses_fluid
                        mpi_checkpoint_other_rank_count mpi_identity_sneddon_static mpi_checkpoint_static_mirrors
+                       mpi_overwrite_removes_pieces
                        PROPERTIES LABELS mpi PROCESSORS 2)
 endif()

@@ -30,9 +30,22 @@ std::string_view without_tmp_suffix(std::string_view name) {
 }
 
 bool is_frame_of(std::string_view name, const std::set<std::string>& stems) {
-  // STEM_NNNNNN.vtu or STEM_fluid_NNNNNN.vtu (frame_output.cpp): six or more digits.
-  if (!name.ends_with(".vtu")) return false;
-  name.remove_suffix(4);
+  // STEM_NNNNNN.vtu or STEM_fluid_NNNNNN.vtu (frame_output.cpp): six or more digits; a
+  // distributed run's STEM_NNNNNN.pvtu and its pieces STEM_NNNNNN_RANK.vtu.
+  if (name.ends_with(".pvtu")) {
+    name.remove_suffix(5);
+  } else {
+    if (!name.ends_with(".vtu")) return false;
+    name.remove_suffix(4);
+    const std::size_t last = name.rfind('_');
+    if (last != std::string_view::npos && last > 0 && all_digits(name.substr(last + 1))) {
+      const std::size_t before = name.rfind('_', last - 1);
+      // STEM_NNNNNN_RANK: the frame number has six or more digits, the rank fewer
+      if (before != std::string_view::npos && last - before - 1 >= 6 && name.size() - last - 1 < 6 &&
+          all_digits(name.substr(before + 1, last - before - 1)))
+        name = name.substr(0, last);
+    }
+  }
   const std::size_t underscore = name.rfind('_');
   if (underscore == std::string_view::npos || name.size() - underscore - 1 < 6 ||
       !all_digits(name.substr(underscore + 1)))
