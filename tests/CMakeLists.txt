@@ -105,11 +105,14 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
   add_test(NAME mpi_overwrite_removes_pieces
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_overwrite.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/plate_tension.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_overwrite)
+  add_test(NAME mpi_errors_collective
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_collective_error.py $<TARGET_FILE:perifrac>
+                   ${CMAKE_SOURCE_DIR}/examples/plate_tension.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_errors)
   add_test(NAME mpi_refuses_fluid
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_refusal.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/dam_break_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_refusal fluids)
   set_tests_properties(mpi_identity_plate_crack mpi_identity_lammps_cube mpi_refuses_fluid
                        mpi_checkpoint_other_rank_count mpi_identity_sneddon_static mpi_checkpoint_static_mirrors
-                       mpi_overwrite_removes_pieces
-                       PROPERTIES LABELS mpi PROCESSORS 2)
+                       mpi_overwrite_removes_pieces mpi_errors_collective
+                       PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 600)  # a deadlock fails, not hangs
 endif()

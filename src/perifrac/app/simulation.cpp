@@ -235,8 +235,9 @@ double Simulation<D>::external_power() const {
 template <int D>
 void Simulation<D>::check_state() const {
   // A point that is not finite, or that moved more than a spacing in one step,
-  // means the explicit scheme has gone unstable.
-  const long n = static_cast<long>(points_.size());
+  // means the explicit scheme has gone unstable. (Distributed: the owned points; an image
+  // or a ghost fails only with the point it copies.)
+  const long n = static_cast<long>(distributed() ? points_.owned : points_.size());
   const std::vector<BodyLattice>& lattices = lattice_plan_.bodies;
   long bad = -1;
   int cause = 0;
@@ -270,7 +271,7 @@ void Simulation<D>::check_state() const {
                                   "large or the model blew up)") +
                         where);
   }
-  agree_on_failure(problem ? &*problem : nullptr);
+  agree_on_failure(problem ? &*problem : nullptr, bad >= 0 ? serial_index(static_cast<std::size_t>(bad)) : 0);
 }
 
 

@@ -140,9 +140,10 @@ class Simulation {
   // distributed yet.
   void distribute();
   // The collective end of a check: when any rank found `problem`, every rank throws the
-  // NumericalError of the lowest such rank (so no rank waits for an exchange that never
-  // comes, and all report one message).
-  void agree_on_failure(const NumericalError* problem) const;
+  // NumericalError of the rank whose problem comes first in the whole store's order
+  // (`serial`: the failing point's serial index), so no rank waits for an exchange that
+  // never comes, and all report the message one rank would.
+  void agree_on_failure(const NumericalError* problem, long serial) const;
   double estimate_stable_dt() const;
   // S_i = sum_j C_ij V_j: the stiffness bound behind the stable step and the ADR density.
   std::vector<double> point_stiffness() const;

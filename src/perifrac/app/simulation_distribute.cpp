@@ -66,18 +66,24 @@ void Simulation<D>::distribute() {
   keep_share(precrack_cut_, share);
   serial_index_ = share.whole_of_local;
   halo_points_sent_ = share.halo.sent_points();
-  sync_ = std::make_unique<RankSync<D>>(comm, std::move(share.halo), mirrors_);
+  // Ghost velocities are read by the mirror images only (a distributed run has no fluid).
+  // Decided by the case, the same on every rank: a rank may hold no image at all, and a
+  // rank that skipped an exchange its neighbours make would leave them waiting.
+  sync_ = std::make_unique<RankSync<D>>(comm, std::move(share.halo), mirrors_, !spec_.symmetry_planes.empty());
 }
 
 template <int D>
-void Simulation<D>::agree_on_failure(const NumericalError* problem) const {
+void Simulation<D>::agree_on_failure(const NumericalError* problem, long serial) const {
   const Communicator& comm = Communicator::world();
   if (!comm.distributed()) {
     if (problem) throw *problem;
     return;
   }
-  const int first = comm.min(problem ? comm.rank() : comm.size());
-  if (first == comm.size()) return;
+  const double none = 1e300;  // serial indices are below 2^53: exact as doubles
+  const double key = problem ? static_cast<double>(serial) : none;
+  const double first_key = comm.min(key);
+  if (first_key == none) return;
+  const int first = comm.min(key == first_key ? comm.rank() : comm.size());
   // "point id, newline, cause" of the first failing rank.
   const std::string text =
       comm.broadcast(problem ? fmt::format("{}\n{}", problem->point(), problem->cause()) : "", first);

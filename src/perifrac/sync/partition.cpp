@@ -75,8 +75,8 @@ std::vector<int> partition_points(const PointStore<D>& points, const BondFamilie
   int argc = 0;
   check(Zoltan_Initialize(argc, nullptr, &version), "initialisation");
   Zoltan_Struct* zoltan = Zoltan_Create(*static_cast<MPI_Comm*>(comm.native()));
+  Zoltan_Set_Param(zoltan, "DEBUG_LEVEL", "0");  // first: LB_METHOD prints at the default level
   Zoltan_Set_Param(zoltan, "LB_METHOD", "RCB");
-  Zoltan_Set_Param(zoltan, "DEBUG_LEVEL", "0");
   Zoltan_Set_Param(zoltan, "NUM_GID_ENTRIES", "1");
   Zoltan_Set_Param(zoltan, "NUM_LID_ENTRIES", "1");
   Zoltan_Set_Param(zoltan, "OBJ_WEIGHT_DIM", "1");

@@ -36,13 +36,17 @@ void exchange_ghosts(const Communicator& comm, const HaloPlan& plan, std::vector
 template <int D>
 class RankSync final : public GhostSync<D> {
  public:
-  RankSync(const Communicator& comm, HaloPlan plan, const MirrorLayers<D>& mirrors)
-      : comm_(comm), plan_(std::move(plan)), mirrors_(mirrors) {}
+  // `ghost_velocities`: whether anything reads a ghost's velocity (the mirror images and
+  // the fluid's walls do; the solid's passes read positions only): without, the two
+  // velocity exchanges of a step are skipped and ghost velocities are stale.
+  RankSync(const Communicator& comm, HaloPlan plan, const MirrorLayers<D>& mirrors, bool ghost_velocities)
+      : comm_(comm), plan_(std::move(plan)), mirrors_(mirrors), ghost_velocities_(ghost_velocities) {}
   void positions(PointStore<D>& points) override {
     exchange_ghosts(comm_, plan_, points.position);
     mirrors_.update_positions(points);
   }
   void velocities(PointStore<D>& points) override {
+    if (!ghost_velocities_) return;
     exchange_ghosts(comm_, plan_, points.velocity);
     mirrors_.update_velocities(points);
   }
@@ -60,6 +64,7 @@ class RankSync final : public GhostSync<D> {
   const Communicator& comm_;
   HaloPlan plan_;
   const MirrorLayers<D>& mirrors_;
+  bool ghost_velocities_;
 };
 
 }  // namespace perifrac
