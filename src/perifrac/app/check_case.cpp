@@ -23,6 +23,8 @@ int check_dimension(const CaseSpec& spec, std::size_t max_memory) {
   // What the run's frames would reject (output.fields, the apertures' layers), `check`
   // rejects too, with the same message.
   FrameOutput<D>(sim, "", "").prepare();
+  for (const std::string& warning : sim.setup_warnings())
+    fmt::print(stderr, "perifrac: warning: {}\n", warning);
   fmt::print("case: {} ({}D{})\n", spec.file, D,
              D == 2 ? fmt::format(", plane strain, thickness {} m", spec.thickness) : "");
   fmt::print("spacing {:.6g} m, horizon {:.6g} m ({} x spacing)\n", spec.spacing, spec.horizon(),

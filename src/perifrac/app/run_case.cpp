@@ -262,6 +262,8 @@ Ending CaseRunner<D>::advance(Progress& progress) {
 template <int D>
 void CaseRunner<D>::print_setup() const {
   const long total = sim_.total_steps();
+  for (const std::string& warning : sim_.setup_warnings())
+    fmt::print(stderr, "perifrac: warning: {}\n", warning);
   if (!sim_.is_static() && sim_.dt() > sim_.stable_dt())
     fmt::print(stderr, "perifrac: warning: dt = {:.4g} s exceeds the estimated stable step {:.4g} s\n",
                sim_.dt(), sim_.stable_dt());

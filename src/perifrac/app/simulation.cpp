@@ -1,11 +1,11 @@
-#include <algorithm>
 #include "perifrac/app/simulation.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
-
-#include <fmt/format.h>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -13,6 +13,7 @@
 #include "perifrac/app/fluid_overlap.hpp"
 #include "perifrac/app/memory_estimate.hpp"
 #include "perifrac/app/step_count.hpp"
+#include "perifrac/app/unheld_bodies.hpp"
 #include "perifrac/comm/communicator.hpp"
 #include "perifrac/core/exact_sum.hpp"
 #include "perifrac/core/error.hpp"
@@ -60,6 +61,7 @@ Simulation<D>::Simulation(const CaseSpec& spec, std::size_t memory_limit)
   points_.owned = points_.size();  // the mirror images appended next are ghosts
   const LatticePlan& lattices = lattice_plan();
   mirrors_.build(spec_, points_, lattices.widest_reach(D, spec_.partial_volumes));
+  setup_warnings_ = unheld_body_warnings<D>(spec_, points_, boundaries_, mirrors_.roots());
   sync_ = std::make_unique<MirrorSync<D>>(mirrors_);
   bonds_ = build_bonds<D>(points_, laws_, spec_.precracks, lattices.bond_options(spec_.partial_volumes),
                           &precrack_cut_);
@@ -273,7 +275,6 @@ void Simulation<D>::check_state() const {
   agree_on_failure(problem ? &*problem : nullptr);
 }
 
-
 template <int D>
 void Simulation<D>::check_energy_growth() const {
   ExactSum kinetic_sum, mass_sum;  // exact: every rank judges the same total
@@ -335,7 +336,6 @@ double Simulation<D>::max_damage() const {
   for (std::size_t i = 0; i < points_.owned; ++i) m = std::max(m, points_.damage[i]);
   return m;
 }
-
 
 template <int D>
 FieldRegistry Simulation<D>::output_fields() const {

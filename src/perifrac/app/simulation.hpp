@@ -83,6 +83,9 @@ class Simulation {
   const LatticePlan& lattice_plan() const { return lattice_plan_; }
   const std::vector<BodySummary>& body_summaries() const { return body_summaries_; }
   const BoundarySet<D>& boundaries() const { return boundaries_; }
+  // Set-up warnings (app/unheld_bodies.hpp): one line each, without the "perifrac: warning:"
+  // prefix; `check` and `run` print them.
+  const std::vector<std::string>& setup_warnings() const { return setup_warnings_; }
 
   long step_index() const { return step_; }
   double time() const { return time_; }
@@ -182,6 +185,7 @@ class Simulation {
   std::unique_ptr<DynamicRelaxation<D>> relaxation_;  // time.solver static only
   std::vector<BodySummary> body_summaries_;
   std::vector<std::string> body_names_;
+  std::vector<std::string> setup_warnings_;
   long step_ = 0;
   double time_ = 0;
   double dt_ = 0;
