@@ -74,7 +74,7 @@ fluids:
     density_reinit_every: 20
     surface_density_floor: true
     density_diffusion: 0.1
-    inflow: {region: {union: [{box: {min: [0, 0], max: [0.1, 0.5]}}]}, velocity: [0.5, 0]}
+    inflow: {region: {union: [{box: {min: [0, 0], max: [0.1, 0.5]}}]}, velocity: [0.5, 0], rate: 0.01}
   - {region: {box: {min: [1, 1], max: [2, 2]}}, rho0: 1000, sound_speed: 10, spacing: 0.04,
      lattice_angle: 5, lattice_origin: [0.01, 0]}
 coupling: {wall_model: paper, slip: free_slip, mirror_walls: false, wall_sampling: solid_points}

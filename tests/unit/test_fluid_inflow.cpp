@@ -71,6 +71,40 @@ TEST(FluidInflow, CreatesPointsAtTheInjectedRate) {
   EXPECT_GE(*ids.begin(), static_cast<std::int64_t>(sim.real_points()));
 }
 
+// A volume-rate source (inflow `rate`): the piston runs at Q / A along the velocity's
+// direction (its magnitude, 3 m/s here, is not used), so the series report Q t and Q, and
+// the points created lag Q t by less than one slab (A P: they come a whole slab at a time).
+TEST(FluidInflow, RateSetsThePistonSpeedAndTheInjectedVolume) {
+  std::string text = tube_case(0, 1000);
+  const std::string piston = "velocity: [0, -1]}";
+  text.replace(text.find(piston), piston.size(), "velocity: [0, -3], rate: 0.02}");
+  const CaseSpec spec = read_case_text(text, "tube.yaml");
+  ASSERT_TRUE(spec.fluids.at(0).inflow->rate.has_value());
+  Simulation<2> sim(spec);
+  sim.initialise();
+  const auto& fp = sim.fluid()->points();
+  const std::size_t n0 = fp.size();
+  const auto& inlet = sim.fluid()->inflow().inlets().at(0);
+  const double q = 0.02, area = 0.04, cell = 0.01 * 0.01, slab_volume = area * 0.01;
+  ASSERT_NEAR(inlet.area, area, 1e-12);
+  EXPECT_NEAR(inlet.speed, q / area, 1e-12);  // 0.5 m/s
+  EXPECT_NEAR(inlet.velocity[1], -q / area, 1e-12);
+  for (long s = 0; s < sim.total_steps(); ++s) {
+    sim.step();
+    const double injected = q * sim.time();
+    const double created = static_cast<double>(fp.size() - n0) * cell;
+    ASSERT_LE(created, injected + 1e-12) << "step " << s;
+    ASSERT_GT(created, injected - slab_volume - 1e-12) << "step " << s;
+  }
+  EXPECT_NEAR(sim.time(), 0.05, 1e-12);
+  EXPECT_EQ(fp.size() - n0, 4u * 2u);  // Q t = 1e-3 m^3 = 2.5 slabs of 4e-4: two created
+  std::vector<double> row;
+  sim.fluid()->inflow_values(row);
+  ASSERT_EQ(row.size(), 4u);
+  EXPECT_NEAR(row[0], q * sim.time(), 1e-12);  // NAME_inflow_volume
+  EXPECT_NEAR(row[1], q, 1e-12);               // NAME_inflow_rate
+}
+
 TEST(FluidInflow, PrescribedPointsMoveAtTheInflowVelocity) {
   const CaseSpec spec = read_case_text(tube_case(0, 400), "tube.yaml");
   Simulation<2> sim(spec);

@@ -84,14 +84,21 @@ void FluidInflow<D>::setup(const FluidSetup& setup, FluidPoints<D>& points,
       fail(fmt::format("inflow buffer of fluid '{}' is {:.4g} m thick along the velocity, less than "
                        "the horizon {:.4g} m: the first free point downstream would see a truncated "
                        "buffer", inlet.name, hi - lo + inlet.period, setup.horizon()));
+    for (const Index i : mine)
+      if (inlet.direction.dot(points.position[i]) < lo + inlet.period * (1 - 1e-9))
+        inlet.slab.push_back(points.position[i]);
+    inlet.area = static_cast<double>(inlet.slab.size()) * cell_volume / inlet.period;
+    // A volume-rate source: the piston's speed is what sweeps Q through the buffer's
+    // cross-section, so that the injected volume s A is Q t.
+    if (in.rate) {
+      inlet.speed = *in.rate / inlet.area;
+      inlet.velocity = inlet.speed * inlet.direction;
+    }
     for (const Index i : mine) {
       owner_[i] = k;
       points.flags[i] |= kFluidPrescribed;
       points.velocity[i] = inlet.velocity;
-      if (inlet.direction.dot(points.position[i]) < lo + inlet.period * (1 - 1e-9))
-        inlet.slab.push_back(points.position[i]);
     }
-    inlet.area = static_cast<double>(inlet.slab.size()) * cell_volume / inlet.period;
     inlets_.push_back(std::move(inlet));
   }
 }

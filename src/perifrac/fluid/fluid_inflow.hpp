@@ -7,7 +7,8 @@
 // velocity, a copy of its upstream slab (thickness P) is created behind it, so the buffer
 // never runs dry. A point that leaves the region downstream is released (a free fluid
 // point from then on). The injected volume is s A, s the distance travelled and A the
-// buffer's cross-section (points in one slab x cell volume / P).
+// buffer's cross-section (points in one slab x cell volume / P). A volume-rate source
+// (inflow `rate` Q) sets the speed to Q / A, so that s A = Q t.
 #include <string>
 #include <vector>
 

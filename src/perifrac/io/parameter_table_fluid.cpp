@@ -127,8 +127,12 @@ const Section<InflowSpec>& inflow_params() {
           {.key = "region", .type = T::region, .access = {}, .bounds = {},
            .doc = "inflow buffer: the fluid's points that move at velocity", .required = true},
           {.key = "velocity", .type = T::vector, .access = &InflowSpec::velocity, .bounds = {},
-           .doc = "inflow velocity [m/s], non-zero, along a lattice direction",
+           .doc = "inflow velocity [m/s], non-zero, along a lattice direction (with rate: its "
+                  "direction only)",
            .required = true},
+          {.key = "rate", .type = T::number, .access = &InflowSpec::rate, .bounds = {B::positive},
+           .doc = "volume-rate source: injected volume per second [m^3/s; 2D: through the "
+                  "thickness]; the piston moves along velocity at rate / (buffer cross-section)"},
       }};
   return s;
 }

@@ -193,6 +193,10 @@ struct ProbeSpec {
 struct InflowSpec {
   RegionPtr region;
   Vec3 velocity = Vec3::Zero();  // [m/s], nonzero
+  // Volume-rate source: Q [m^3/s; 2D: through the thickness]. The piston then moves along
+  // `velocity`'s direction at Q / A (A the buffer's cross-section, known once the buffer is
+  // filled), so the injected volume is Q t; `velocity`'s magnitude is not used.
+  std::optional<double> rate;
   SourceRef source;
 };
 
