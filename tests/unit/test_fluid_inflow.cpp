@@ -1,7 +1,7 @@
 // The inflow boundary (src/perifrac/fluid/fluid_inflow): points are created at the
 // injected rate, prescribed points move at exactly the inflow velocity, points leave the
 // buffer and go free, a rotated lattice repeats its slab by the right period, and the
-// damage_front probe.
+// damage_front probe; a volume-rate source (inflow rate) in 2D and 3D.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -103,6 +103,48 @@ TEST(FluidInflow, RateSetsThePistonSpeedAndTheInjectedVolume) {
   ASSERT_EQ(row.size(), 4u);
   EXPECT_NEAR(row[0], q * sim.time(), 1e-12);  // NAME_inflow_volume
   EXPECT_NEAR(row[1], q, 1e-12);               // NAME_inflow_rate
+}
+
+// The same in 3D: a square tube 4 dx x 4 dx along z (four rigid walls), Q = 1.6e-3 m^3/s
+// through A = 1.6e-3 m^2, so 1 m/s; 500 steps of 5e-5 s inject 4e-5 m^3 = 2.5 slabs.
+TEST(FluidInflow, RateIn3D) {
+  const std::string wall = "material: m, rigid: true, region: {box: {min: ";
+  const std::string text = R"(dimension: 3
+discretization: {spacing: 0.01}
+materials: {m: {density: 1000, youngs_modulus: 1e6, poisson_ratio: 0.25}}
+bodies:
+  - {name: west, )" + wall + R"([-0.03, -0.03, -0.05], max: [0, 0.07, 0.15]}}}
+  - {name: east, )" + wall + R"([0.04, -0.03, -0.05], max: [0.07, 0.07, 0.15]}}}
+  - {name: south, )" + wall + R"([0, -0.03, -0.05], max: [0.04, 0, 0.15]}}}
+  - {name: north, )" + wall + R"([0, 0.04, -0.05], max: [0.04, 0.07, 0.15]}}}
+fluids:
+  - name: water
+    region: {box: {min: [0, 0, 0], max: [0.04, 0.04, 0.12]}}
+    rho0: 1000
+    sound_speed: 30
+    C_l: 0.3
+    inflow: {region: {box: {min: [0, 0, 0.08], max: [0.04, 0.04, 0.2]}}, velocity: [0, 0, -1], rate: 1.6e-3}
+time: {dt: 5e-5, steps: 500}
+)";
+  const CaseSpec spec = read_case_text(text, "tube3d.yaml");
+  Simulation<3> sim(spec);
+  sim.initialise();
+  const auto& fp = sim.fluid()->points();
+  const std::size_t n0 = fp.size();
+  const auto& inlet = sim.fluid()->inflow().inlets().at(0);
+  const double q = 1.6e-3, area = 0.04 * 0.04, cell = 1e-6;
+  ASSERT_EQ(inlet.slab.size(), 16u);
+  ASSERT_NEAR(inlet.area, area, 1e-12);
+  EXPECT_NEAR(inlet.speed, 1.0, 1e-12);
+  for (long s = 0; s < sim.total_steps(); ++s) sim.step();
+  const double injected = q * sim.time(), created = static_cast<double>(fp.size() - n0) * cell;
+  EXPECT_LE(created, injected + 1e-12);
+  EXPECT_GT(created, injected - area * 0.01 - 1e-12);  // less than one slab behind
+  EXPECT_EQ(fp.size() - n0, 16u * 2u);
+  std::vector<double> row;
+  sim.fluid()->inflow_values(row);
+  EXPECT_NEAR(row[0], injected, 1e-12);
+  EXPECT_NEAR(row[1], q, 1e-12);
 }
 
 TEST(FluidInflow, PrescribedPointsMoveAtTheInflowVelocity) {
