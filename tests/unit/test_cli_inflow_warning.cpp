@@ -1,6 +1,7 @@
 // The piston inflow moves at its velocity whatever resists it, so `check` and `run` warn,
 // naming the body and the inflow's fluid, when a deformable body has no fixed or velocity
-// condition to hold it (app/unheld_bodies.hpp); a held body draws no warning.
+// condition to hold it (app/unheld_bodies.hpp); a held body draws no warning. `check`
+// shows a volume-rate source's derived speed.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -66,6 +67,20 @@ TEST(InflowWarning, SilentWhenTheBodyIsHeld) {
     ASSERT_EQ(r.code, 0) << name << ": " << r.err;
     EXPECT_FALSE(contains(r.err, "has no fixed or velocity boundary condition")) << name << ": " << r.err;
   }
+}
+
+// `check` shows the speed a volume-rate source derives from Q and the buffer's cross-section.
+TEST(InflowCheck, PrintsTheRateSourcesSpeed) {
+  TempDir dir;
+  std::string text = plate_under_tube("");
+  const std::string piston = "velocity: [0, -1]}";
+  text.replace(text.find(piston), piston.size(), "velocity: [0, -1], rate: 0.02}");
+  write(dir / "case.yaml", text);
+  const Result r = perifrac({"check", (dir / "case.yaml").string()}, dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  // A = 4 points x dx^2 / dx = 0.04 m^2 (thickness 1), so 0.5 m/s.
+  EXPECT_TRUE(contains(r.out, "inflow of fluid water: cross-section 0.04 m^2, speed 0.5 m/s, rate 0.02 m^3/s"))
+      << r.out;
 }
 
 }  // namespace

@@ -52,6 +52,10 @@ int check_dimension(const CaseSpec& spec, std::size_t max_memory) {
                fluid->points().size(), spec.fluids.size(),
                spec.coupling.wall_model == CouplingSpec::WallModel::adami ? "adami" : "paper",
                fluid->time_step());
+    // With inflow `rate` the piston's speed is derived (Q / A): show it, and A, to the user.
+    for (const auto& inlet : fluid->inflow().inlets())
+      fmt::print("inflow of fluid {}: cross-section {:.6g} m^2, speed {:.6g} m/s, rate {:.6g} m^3/s\n",
+                 inlet.name, inlet.area, inlet.speed, inlet.speed * inlet.area);
   }
   if (sim.points().size() > sim.real_points())
     fmt::print("mirror images    {:>10} points (symmetry planes)\n", sim.points().size() - sim.real_points());
