@@ -72,7 +72,9 @@ def read_vtu(vtu_path: str | Path) -> VtuFrame:
     vtu_path = Path(vtu_path)
     if not vtu_path.is_file():
         raise OutputFormatError(f"{vtu_path}: no such file")
-    reader = vtk.vtkXMLUnstructuredGridReader()
+    # A distributed run's frame is a .pvtu joining one piece per rank (docs/parallel.md).
+    reader = (vtk.vtkXMLPUnstructuredGridReader() if vtu_path.suffix == ".pvtu"
+              else vtk.vtkXMLUnstructuredGridReader())
     errors: list[str] = []
     # The observer only learns that an error happened; VTK also prints the
     # message to stderr, which is where the detail shows up.
