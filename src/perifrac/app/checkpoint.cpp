@@ -175,13 +175,11 @@ std::uintmax_t write_checkpoint(const Simulation<D>& sim, const std::string& cas
   // writes what every rank gathers to it, in the same order of collectives on each rank.
   const bool root = Communicator::world().root();
   const std::string hash = state_hash(sim);
-  std::vector<std::int64_t> offset, partners;
+  std::vector<std::int64_t> offset, partners = partner_ids(sim);
   if (sim.distributed())
-    gather_bonds(sim, offset, partners);
-  else {
+    gather_bonds(sim, std::vector<std::int64_t>(partners), offset, partners);
+  else
     offset = sim.bonds().offset;
-    partners = partner_ids(sim);
-  }
   std::optional<CheckpointWriter> file;
   if (root) {
     file.emplace(path);

@@ -219,12 +219,9 @@ std::unique_ptr<StateVisitor<D>> scattering_visitor(const Simulation<D>& sim, St
 }
 
 template <int D>
-void gather_bonds(const Simulation<D>& sim, std::vector<std::int64_t>& offset,
-                  std::vector<std::int64_t>& partner_ids) {
-  const BondFamilies& bonds = sim.bonds();
-  std::vector<std::int64_t> ids(bonds.partner.size());
-  for (std::size_t b = 0; b < ids.size(); ++b) ids[b] = sim.points().global_id[bonds.partner[b]];
-  partner_ids = gather_families(ids, sim, &offset);
+void gather_bonds(const Simulation<D>& sim, const std::vector<std::int64_t>& local_partner_ids,
+                  std::vector<std::int64_t>& offset, std::vector<std::int64_t>& partner_ids) {
+  partner_ids = gather_families(local_partner_ids, sim, &offset);
 }
 
 template std::unique_ptr<StateVisitor<2>> gathering_visitor<2>(const Simulation<2>&, StateVisitor<2>*);
@@ -233,7 +230,9 @@ template std::unique_ptr<StateVisitor<2>> scattering_visitor<2>(const Simulation
                                                                 std::vector<std::int64_t>);
 template std::unique_ptr<StateVisitor<3>> scattering_visitor<3>(const Simulation<3>&, StateVisitor<3>&,
                                                                 std::vector<std::int64_t>);
-template void gather_bonds<2>(const Simulation<2>&, std::vector<std::int64_t>&, std::vector<std::int64_t>&);
-template void gather_bonds<3>(const Simulation<3>&, std::vector<std::int64_t>&, std::vector<std::int64_t>&);
+template void gather_bonds<2>(const Simulation<2>&, const std::vector<std::int64_t>&, std::vector<std::int64_t>&,
+                              std::vector<std::int64_t>&);
+template void gather_bonds<3>(const Simulation<3>&, const std::vector<std::int64_t>&, std::vector<std::int64_t>&,
+                              std::vector<std::int64_t>&);
 
 }  // namespace perifrac

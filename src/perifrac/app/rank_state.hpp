@@ -22,9 +22,10 @@ template <int D>
 std::unique_ptr<StateVisitor<D>> scattering_visitor(const Simulation<D>& sim, StateVisitor<D>& file,
                                                     std::vector<std::int64_t> whole_offset);
 
-// The whole store's bond offsets and partners by global id (rank 0 gets them; collective).
+// The whole store's bond offsets and partners by global id (rank 0 gets them; collective),
+// from this rank's partner ids in its CSR order.
 template <int D>
-void gather_bonds(const Simulation<D>& sim, std::vector<std::int64_t>& offset,
-                  std::vector<std::int64_t>& partner_ids);
+void gather_bonds(const Simulation<D>& sim, const std::vector<std::int64_t>& local_partner_ids,
+                  std::vector<std::int64_t>& offset, std::vector<std::int64_t>& partner_ids);
 
 }  // namespace perifrac

@@ -28,6 +28,24 @@ bool launched_by_mpi() {
 
 #ifdef PERIFRAC_MPI
 
+namespace {
+
+// One MPI_Allreduce over MPI_COMM_WORLD: of a scalar, or of an array in place.
+template <typename T>
+T all_reduce(T value, MPI_Datatype type, MPI_Op op) {
+  T result{};
+  MPI_Allreduce(&value, &result, 1, type, op, MPI_COMM_WORLD);
+  return result;
+}
+
+template <typename T>
+void all_reduce_in_place(std::vector<T>& values, MPI_Datatype type, MPI_Op op) {
+  if (!values.empty())
+    MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), type, op, MPI_COMM_WORLD);
+}
+
+}  // namespace
+
 void Communicator::start(int& argc, char**& argv) {
   if (!launched_by_mpi()) return;
   Communicator& c = world();
@@ -54,21 +72,15 @@ void Communicator::barrier() const {
 }
 
 void Communicator::sum(std::vector<std::int64_t>& values) const {
-  if (!started_ || values.empty()) return;
-  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_INT64_T, MPI_SUM,
-                MPI_COMM_WORLD);
+  if (started_) all_reduce_in_place(values, MPI_INT64_T, MPI_SUM);
 }
 
 void Communicator::max(std::vector<double>& values) const {
-  if (!started_ || values.empty()) return;
-  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_MAX,
-                MPI_COMM_WORLD);
+  if (started_) all_reduce_in_place(values, MPI_DOUBLE, MPI_MAX);
 }
 
 void Communicator::sum(std::vector<double>& values) const {
-  if (!started_ || values.empty()) return;
-  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM,
-                MPI_COMM_WORLD);
+  if (started_) all_reduce_in_place(values, MPI_DOUBLE, MPI_SUM);
 }
 
 void Communicator::sum(ExactSum& total) const {
@@ -82,33 +94,10 @@ void Communicator::sum(ExactSum& total) const {
   total.normalise();
 }
 
-long Communicator::sum(long value) const {
-  if (!started_) return value;
-  long result = 0;
-  MPI_Allreduce(&value, &result, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
-  return result;
-}
-
-double Communicator::max(double value) const {
-  if (!started_) return value;
-  double result = 0;
-  MPI_Allreduce(&value, &result, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-  return result;
-}
-
-double Communicator::min(double value) const {
-  if (!started_) return value;
-  double result = 0;
-  MPI_Allreduce(&value, &result, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
-  return result;
-}
-
-int Communicator::min(int value) const {
-  if (!started_) return value;
-  int result = 0;
-  MPI_Allreduce(&value, &result, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-  return result;
-}
+long Communicator::sum(long value) const { return started_ ? all_reduce(value, MPI_LONG, MPI_SUM) : value; }
+double Communicator::max(double value) const { return started_ ? all_reduce(value, MPI_DOUBLE, MPI_MAX) : value; }
+double Communicator::min(double value) const { return started_ ? all_reduce(value, MPI_DOUBLE, MPI_MIN) : value; }
+int Communicator::min(int value) const { return started_ ? all_reduce(value, MPI_INT, MPI_MIN) : value; }
 
 std::string Communicator::broadcast(const std::string& text, int from) const {
   if (!started_) return text;
