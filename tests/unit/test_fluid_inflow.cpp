@@ -62,7 +62,7 @@ TEST(FluidInflow, CreatesPointsAtTheInjectedRate) {
   EXPECT_EQ(fp.size() - n0, 4u * 5u);  // 0.05 m of travel = 5 rows of 4
   std::vector<double> row;
   sim.fluid()->inflow_values(row);
-  ASSERT_EQ(row.size(), 4u);
+  ASSERT_EQ(row.size(), 5u);
   EXPECT_NEAR(row[0], v * width * sim.time(), 1e-12);  // injected volume
   EXPECT_NEAR(row[1], v * width, 1e-12);               // rate
   EXPECT_EQ(row[2], 20.0);
@@ -100,7 +100,7 @@ TEST(FluidInflow, RateSetsThePistonSpeedAndTheInjectedVolume) {
   EXPECT_EQ(fp.size() - n0, 4u * 2u);  // Q t = 1e-3 m^3 = 2.5 slabs of 4e-4: two created
   std::vector<double> row;
   sim.fluid()->inflow_values(row);
-  ASSERT_EQ(row.size(), 4u);
+  ASSERT_EQ(row.size(), 5u);
   EXPECT_NEAR(row[0], q * sim.time(), 1e-12);  // NAME_inflow_volume
   EXPECT_NEAR(row[1], q, 1e-12);               // NAME_inflow_rate
 }

@@ -53,9 +53,16 @@ int check_dimension(const CaseSpec& spec, std::size_t max_memory) {
                spec.coupling.wall_model == CouplingSpec::WallModel::adami ? "adami" : "paper",
                fluid->time_step());
     // With inflow `rate` the piston's speed is derived (Q / A): show it, and A, to the user.
+    // With `pressure` the speed follows the buffer: show the reservoir and the first speed.
     for (const auto& inlet : fluid->inflow().inlets())
-      fmt::print("inflow of fluid {}: cross-section {:.6g} m^2, speed {:.6g} m/s, rate {:.6g} m^3/s\n",
-                 inlet.name, inlet.area, inlet.speed, inlet.speed * inlet.area);
+      if (inlet.reservoir_pressure)
+        fmt::print("inflow of fluid {}: cross-section {:.6g} m^2, reservoir at {:.6g} Pa (pressure-"
+                   "controlled: speed up to {:.6g} m/s while the buffer is at 0 Pa)\n",
+                   inlet.name, inlet.area, *inlet.reservoir_pressure,
+                   *inlet.reservoir_pressure / (fluid->material().rho0 * fluid->material().c0));
+      else
+        fmt::print("inflow of fluid {}: cross-section {:.6g} m^2, speed {:.6g} m/s, rate {:.6g} m^3/s\n",
+                   inlet.name, inlet.area, inlet.speed, inlet.speed * inlet.area);
   }
   if (sim.points().size() > sim.real_points())
     fmt::print("mirror images    {:>10} points (symmetry planes)\n", sim.points().size() - sim.real_points());

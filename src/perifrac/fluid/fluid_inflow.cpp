@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "perifrac/core/error.hpp"
+#include "perifrac/fluid/equation_of_state.hpp"
 
 namespace perifrac {
 
@@ -45,9 +46,15 @@ double lattice_period(const FluidSetup& setup, const Vec<D>& n) {
 }  // namespace
 
 template <int D>
-void FluidInflow<D>::setup(const FluidSetup& setup, FluidPoints<D>& points,
-                           const std::vector<int>& fluid_of_point, double cell_volume) {
+void FluidInflow<D>::setup(const FluidSetup& setup, const FluidMaterial& material,
+                           FluidPoints<D>& points, const std::vector<int>& fluid_of_point,
+                           double cell_volume) {
   cell_volume_ = cell_volume;
+  material_ = material;
+  // The buffer pressure the controller reads answers a change of the piston's speed once the
+  // wave it sends has crossed a horizon; relaxing the speed over that time keeps the loop
+  // from chasing its own delay.
+  relaxation_time_ = setup.horizon() / material.c0;
   owner_.assign(points.size(), -1);
   for (std::size_t f = 0; f < setup.fluids.size(); ++f) {
     if (!setup.fluids[f].inflow) continue;
@@ -94,6 +101,13 @@ void FluidInflow<D>::setup(const FluidSetup& setup, FluidPoints<D>& points,
       inlet.speed = *in.rate / inlet.area;
       inlet.velocity = inlet.speed * inlet.direction;
     }
+    // A pressure-controlled source starts at rest; apply() sets its speed from the buffer.
+    if (in.pressure) {
+      inlet.reservoir_pressure = in.pressure;
+      inlet.ramp_time = in.ramp_time;
+      inlet.speed = 0;
+      inlet.velocity = Vec<D>::Zero();
+    }
     for (const Index i : mine) {
       owner_[i] = k;
       points.flags[i] |= kFluidPrescribed;
@@ -118,6 +132,7 @@ std::size_t FluidInflow<D>::apply(FluidPoints<D>& points, std::vector<int>& flui
   for (std::size_t k = 0; k < inlets_.size(); ++k) {
     Inlet& inlet = inlets_[k];
     inlet.travelled += inlet.speed * dt;
+    inlet.elapsed += dt;
     // Which points are prescribed now (released downstream, or caught by backflow).
     double exit_s = -std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < before; ++i) {
@@ -145,6 +160,32 @@ std::size_t FluidInflow<D>::apply(FluidPoints<D>& points, std::vector<int>& flui
         ++rho_count;
       }
     const double rho_new = rho_count > 0 ? rho_sum / static_cast<double>(rho_count) : 0.0;
+    if (rho_count > 0) inlet.buffer_pressure = tait_pressure(material_, rho_new) - material_.p_b;
+    // The rest of the buffer takes that state too: it is a piston of the tube's fluid. Left
+    // to the continuity, its upstream rows (a free surface moving along the walls) gathered
+    // density from the walls alone, up to 200 MPa at their corners in a 3D borehole whose
+    // downstream slab stood at 5 MPa, and loaded the walls with it.
+    for (std::size_t i = 0; rho_count > 0 && i < before; ++i)
+      if (owner_[i] == static_cast<int>(k) &&
+          inlet.direction.dot(points.position[i]) <= exit_s - inlet.period * (1 - 1e-9)) {
+        points.density[i] = rho_new;
+        points.volume[i] = points.mass[i] / rho_new;
+      }
+    if (inlet.reservoir_pressure) {
+      // The speed that lifts the fluid at the buffer's face to p_r, relaxed over the
+      // controller's delay. Above p_r the reservoir takes fluid back (the piston retreats:
+      // the overshoot of the filling wave is absorbed, not trapped), but never more than it
+      // gave: the buffer does not retreat behind where it started.
+      double wanted = (reservoir_now(inlet) - inlet.buffer_pressure) /
+                      (material_.rho0 * material_.c0);
+      if (inlet.travelled <= 0) wanted = std::max(wanted, 0.0);
+      const double relax = std::min(1.0, dt / relaxation_time_);
+      inlet.speed += relax * (wanted - inlet.speed);
+      if (inlet.travelled <= 0) inlet.speed = std::max(inlet.speed, 0.0);
+      inlet.velocity = inlet.speed * inlet.direction;
+      for (std::size_t i = 0; i < before; ++i)
+        if (owner_[i] == static_cast<int>(k)) points.velocity[i] = inlet.velocity;
+    }
     while (rho_count > 0 && inlet.travelled >= static_cast<double>(inlet.slabs_created + 1) * inlet.period) {
       ++inlet.slabs_created;
       const double offset = inlet.travelled - static_cast<double>(inlet.slabs_created) * inlet.period;
@@ -168,10 +209,17 @@ std::size_t FluidInflow<D>::apply(FluidPoints<D>& points, std::vector<int>& flui
 }
 
 template <int D>
+double FluidInflow<D>::reservoir_now(const Inlet& inlet) {
+  if (!inlet.reservoir_pressure) return 0;
+  const double ramp = inlet.ramp_time > 0 ? std::min(1.0, inlet.elapsed / inlet.ramp_time) : 1.0;
+  return ramp * *inlet.reservoir_pressure;
+}
+
+template <int D>
 std::vector<std::string> FluidInflow<D>::columns() const {
   std::vector<std::string> out;
   for (const Inlet& inlet : inlets_)
-    for (const char* c : {"inflow_volume", "inflow_rate", "inflow_points", "volume"})
+    for (const char* c : {"inflow_volume", "inflow_rate", "inflow_points", "volume", "inflow_pressure"})
       out.push_back(inlet.name + "_" + c);
   return out;
 }
@@ -185,7 +233,7 @@ void FluidInflow<D>::values(const FluidPoints<D>& points, const std::vector<int>
     for (std::size_t i = 0; i < points.size(); ++i)
       if (fluid_of_point[i] == inlet.fluid) volume += points.volume[i];
     row.insert(row.end(), {inlet.travelled * area, inlet.speed * area,
-                           static_cast<double>(inlet.points_created), volume});
+                           static_cast<double>(inlet.points_created), volume, inlet.buffer_pressure});
   }
 }
 

@@ -119,7 +119,7 @@ FluidSystem<D>::FluidSystem(const FluidSetup& setup, std::int64_t id_offset)
   points_.update_volumes();
   initial_position_ = points_.position;
   fields_.resize(points_.size());
-  inflow_.setup(setup, points_, fluid_of_point_, cell_volume);  // injection (fluid_inflow.hpp)
+  inflow_.setup(setup, material_, points_, fluid_of_point_, cell_volume);  // injection (fluid_inflow.hpp)
 }
 
 template <int D>

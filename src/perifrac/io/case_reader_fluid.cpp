@@ -12,7 +12,7 @@ namespace perifrac::case_detail {
 
 namespace {
 
-// inflow: {region: REGION, velocity: [vx, vy(, vz)], rate: Q} (docs/case-file.md, fluids).
+// inflow: {region: REGION, velocity: [vx, vy(, vz)], rate: Q | pressure: p} (docs/case-file.md, fluids).
 InflowSpec read_inflow(const CaseContext& ctx, const Entry& entry, RegionReader& regions,
                        int dimension) {
   const MapView m(ctx, entry);
@@ -21,7 +21,15 @@ InflowSpec read_inflow(const CaseContext& ctx, const Entry& entry, RegionReader&
   const Entry v = *read_field(ctx, m, inflow_params(), "velocity", in, dimension);
   if (!(in.velocity.norm() > 0))
     ctx.fail(v.value, v.path, "inflow velocity must be nonzero (it sets the injection direction)");
-  read_field(ctx, m, inflow_params(), "rate", in, dimension);
+  const auto rate = read_field(ctx, m, inflow_params(), "rate", in, dimension);
+  const auto pressure = read_field(ctx, m, inflow_params(), "pressure", in, dimension);
+  if (rate && pressure)
+    ctx.fail(pressure->key, pressure->path,
+             "inflow takes one of rate (a volume-rate source) and pressure (a pressure-controlled "
+             "source), not both");
+  const auto ramp = read_field(ctx, m, inflow_params(), "ramp_time", in, dimension);
+  if (ramp && !pressure)
+    ctx.fail(ramp->key, ramp->path, "inflow ramp_time ramps a pressure-controlled source: give pressure too");
   in.source = ctx.ref(entry.key, entry.path);
   return in;
 }
@@ -160,8 +168,10 @@ std::string fluids_yaml(const CaseSpec& spec) {
     if (f.inflow)
       put(fmt::format("    inflow: {{region: {}, {}{}}}", region_yaml(*f.inflow->region, dim),
                       field_line(inflow_params(), "velocity", *f.inflow, dim),
-                      f.inflow->rate ? ", " + field_line(inflow_params(), "rate", *f.inflow, dim)
-                                     : std::string()));
+                      f.inflow->rate       ? ", " + field_line(inflow_params(), "rate", *f.inflow, dim)
+                      : f.inflow->pressure ? ", " + field_line(inflow_params(), "pressure", *f.inflow, dim) + ", " +
+                                 field_line(inflow_params(), "ramp_time", *f.inflow, dim)
+                                           : std::string()));
     for (const char* key : {"C_PST", "v_max", "C_l", "C_q", "C_RF", "density_reinit_every",
                             "surface_density_floor", "density_diffusion"})
       put("    " + field_line(params, key, f, dim));

@@ -133,6 +133,14 @@ const Section<InflowSpec>& inflow_params() {
           {.key = "rate", .type = T::number, .access = &InflowSpec::rate, .bounds = {B::positive},
            .doc = "volume-rate source: injected volume per second [m^3/s; 2D: through the "
                   "thickness]; the piston moves along velocity at rate / (buffer cross-section)"},
+          {.key = "pressure", .type = T::number, .access = &InflowSpec::pressure, .bounds = {B::positive},
+           .doc = "pressure-controlled source: a reservoir at this pressure above p_b [Pa] behind "
+                  "the buffer; the piston moves along velocity at (pressure - buffer pressure) / "
+                  "(rho0 c0), retreating above it but never behind its start; excludes rate"},
+          {.key = "ramp_time", .type = T::number, .access = &InflowSpec::ramp_time,
+           .bounds = {B::non_negative},
+           .doc = "with pressure: the reservoir's pressure rises linearly from 0 over this time [s]; "
+                  "0 = at once"},
       }};
   return s;
 }

@@ -197,6 +197,14 @@ struct InflowSpec {
   // `velocity`'s direction at Q / A (A the buffer's cross-section, known once the buffer is
   // filled), so the injected volume is Q t; `velocity`'s magnitude is not used.
   std::optional<double> rate;
+  // Pressure-controlled source: a reservoir held at this pressure [Pa, above p_b] behind the
+  // buffer, fed through the fluid's acoustic impedance rho0 c0 (the characteristic inflow
+  // condition, docs/coupling.md "Inflow"); the piston moves along `velocity`'s direction at
+  // max(0, (p - p_buffer) / (rho0 c0)), so it stops when what it fills reaches p. Excludes rate.
+  std::optional<double> pressure;
+  // With pressure: the reservoir's pressure rises linearly from 0 to `pressure` over this
+  // time [s] (a pressurisation rate, as in a laboratory breakdown test); 0: at once.
+  double ramp_time = 0;
   SourceRef source;
 };
 
