@@ -57,7 +57,7 @@ set_tests_properties(plot_writes_pngs PROPERTIES LABELS output ENVIRONMENT OMP_N
 # (examples/README.md). Dynamic cases: time.steps replaces their end_time; the static
 # Sneddon case: a loose tolerance so that it converges (exit 0) within a few hundred
 # iterations.
-set(PERIFRAC_EXAMPLES fluid_fracture plate_tension correspondence_plate contact_blocks
+set(PERIFRAC_EXAMPLES fluid_fracture kgd_crack_flow plate_tension correspondence_plate contact_blocks
     dam_break_2d sneddon_crack kgd_injection borehole_3d)
 foreach(example ${PERIFRAC_EXAMPLES})
   set(case ${CMAKE_SOURCE_DIR}/examples/${example}.yaml)

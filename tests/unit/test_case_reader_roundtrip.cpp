@@ -78,7 +78,8 @@ fluids:
   - {region: {box: {min: [1, 1], max: [2, 2]}}, rho0: 1000, sound_speed: 10, spacing: 0.04,
      lattice_angle: 5, lattice_origin: [0.01, 0],
      inflow: {region: {box: {min: [1, 1.8], max: [2, 2]}}, velocity: [0, -1], pressure: 2e5, ramp_time: 1e-3}}
-coupling: {wall_model: paper, slip: free_slip, mirror_walls: false, wall_sampling: solid_points}
+coupling: {wall_model: paper, slip: free_slip, mirror_walls: false, wall_sampling: solid_points,
+           crack_flow: lubrication, crack_feed: points, crack_inlet: [0.5, 0.5]}
 contact: {distance: 0.8, stiffness: 20, self_contact: true, skin: 0.25}
 time: {steps: 1e4, dt: 1e-7, safety_factor: 0.6}
 output: {frame_every: 100, series_every: 10, fields: [damage, velocity], checkpoint_every: 500,

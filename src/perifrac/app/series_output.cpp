@@ -137,6 +137,11 @@ void SeriesOutput<D>::declare_columns() {
                   row.insert(row.end(), {crack->inlet_pressure(), crack->inlet_opening(), crack->injected_volume(),
                                          crack->stored_volume(), crack->compressed_volume()});
                 });
+    // Fed by the fluid's points: crack_injected_volume is what they gave; how many cells they feed.
+    if (sim.spec().coupling.crack_feed == CouplingSpec::CrackFeed::points)
+      add_group({"crack_mouth_cells"}, [crack](const RowState&, std::vector<double>& row) {
+        row.push_back(static_cast<double>(crack->mouth_cells()));
+      });
   }
   for (const ProbeSpec& probe : sim.spec().probes) declare_probe(probe);
   if (sim.is_static())

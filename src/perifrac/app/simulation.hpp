@@ -182,6 +182,10 @@ class Simulation {
   std::unique_ptr<HeldFluidFollower<D>> held_;     // with fluid_
   std::vector<RegionPtr> rigid_regions_;           // penetration count of the fluid
   std::unique_ptr<CrackFlowCoupling<D>> crack_flow_;  // coupling.crack_flow: lubrication
+  // crack_feed: points: a crack cell within this distance of fluid points is a mouth [m]
+  // (1.5 x the coarser of the solid's and the fluid's spacing: the first cell of a crack at a
+  // wall, not the next one in); 0: the crack flow is fed at its inlet.
+  double crack_mouth_radius_ = 0;
   std::unique_ptr<ContactForces<D>> contact_;  // case `contact` only
   std::unique_ptr<DynamicRelaxation<D>> relaxation_;  // time.solver static only
   std::vector<BodySummary> body_summaries_;

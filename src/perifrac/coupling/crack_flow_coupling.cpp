@@ -58,7 +58,9 @@ void CrackFlowCoupling<D>::evaluate(const PointStore<D>& points, const BondFamil
 
 template <int D>
 void CrackFlowCoupling<D>::advance(double dt, const PointStore<D>& points, const BondFamilies& bonds,
-                                   const BondFamilies& precrack_cut, std::int64_t broken_count) {
+                                   const BondFamilies& precrack_cut, std::int64_t broken_count,
+                                   const CrackMouths<D>* mouths) {
+  mouth_deliveries_.clear();
   cells_.update(points, bonds, precrack_cut, options_.spacing, broken_count);
   const std::size_t n = cells_.cells.size();
   auto key = [&points](const typename CrackCells<D>::Cell& c) {
@@ -84,18 +86,32 @@ void CrackFlowCoupling<D>::advance(double dt, const PointStore<D>& points, const
   } else if (options_.inlet_pressure) {
     fixed.emplace_back(static_cast<Index>(inlet), *options_.inlet_pressure);
   }
+  // Mouths: open cells the fluid's points touch, held at the points' pressure.
+  std::vector<Vec<D>> mouth_at;
+  if (mouths)
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto& c = cells_.cells[k];
+      if (!(c.opening > 0)) continue;
+      const Vec<D> at = 0.5 * (points.position[c.i] + points.position[c.j]);
+      if (const auto p = mouths->pressure(at)) {
+        fixed.emplace_back(static_cast<Index>(k), *p);
+        mouth_at.push_back(at);
+      }
+    }
   if (dt > 0) {
     const CrackFluidStepResult step = advance_crack_fluid(fluid, net, storage, dt, mass_, source, fixed);
     pressure_ = step.pressure;
     filled_ = step.filled;
     injected_mass_ += source.empty() ? step.mass_from_fixed : dt * source[inlet];
+    for (std::size_t m = 0; m < mouth_at.size(); ++m)
+      mouth_deliveries_.emplace_back(mouth_at[m], step.delivered[fixed[fixed.size() - mouth_at.size() + m].first]);
   } else {  // the pressures of the stored masses, nothing moves
     filled_.assign(n, 0);
     for (std::size_t k = 0; k < n; ++k) {
       pressure_[k] = crack_cell_pressure(fluid, mass_[k], storage.volume[k], bulk_[k]);
       filled_[k] = pressure_[k] > 0;
     }
-    if (!fixed.empty()) pressure_[inlet] = fixed.front().second;
+    for (const auto& [cell, p] : fixed) pressure_[cell] = p;
   }
   for (std::size_t k = 0; k < n; ++k) mass_by_bond_[key(cells_.cells[k])] = mass_[k];
 }

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "perifrac/coupling/crack_cells.hpp"
+#include "perifrac/coupling/crack_mouths.hpp"
 #include "perifrac/fluid/crack_fluid_step.hpp"
 #include "perifrac/fluid/fluid_store.hpp"
 
@@ -42,8 +43,15 @@ class CrackFlowCoupling {
                 std::int64_t broken_count = -1);
   // Dynamic: the cells at the current configuration and one step dt of their fluid (dt = 0:
   // the pressures of the stored masses, nothing moves).
+  // mouths (coupling.crack_feed: points): every open cell a fluid point touches is held at
+  // the points' pressure; mouth_deliveries() then lists what each delivered, for the caller
+  // to take from those points.
   void advance(double dt, const PointStore<D>& points, const BondFamilies& bonds, const BondFamilies& precrack_cut,
-               std::int64_t broken_count = -1);
+               std::int64_t broken_count = -1, const CrackMouths<D>* mouths = nullptr);
+  // The last advance's mouths: (the cell's current midpoint, the mass it delivered [kg]).
+  const std::vector<std::pair<Vec<D>, double>>& mouth_deliveries() const { return mouth_deliveries_; }
+  // Mouth cells of the last advance, and the volume (at rho(0)) the points have given so far.
+  std::size_t mouth_cells() const { return mouth_deliveries_.size(); }
   // force (density) += the pressure loads on the crack faces of the last evaluation.
   void add_loads(const PointStore<D>& points, std::vector<Vec<D>>& force) const;
 
@@ -103,6 +111,7 @@ class CrackFlowCoupling {
   std::vector<std::uint8_t> filled_;    // per cell of cells_ (dynamic)
   std::unordered_map<std::uint64_t, double> mass_by_bond_;
   double injected_mass_ = 0;
+  std::vector<std::pair<Vec<D>, double>> mouth_deliveries_;
 };
 
 }  // namespace perifrac

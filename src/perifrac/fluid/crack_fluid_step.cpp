@@ -67,6 +67,10 @@ CrackFluidStepResult advance_inviscid(const FluidMaterial& material, const Crack
   CrackFluidStepResult result;
   result.pressure.assign(n, 0.0);
   result.filled.assign(n, 0);
+  result.delivered.assign(n, 0.0);
+  std::vector<double> component_delivered(n, 0.0);
+  std::vector<int> fixed_in_component(n, 0);
+  for (const auto& entry : fixed) ++fixed_in_component[find(entry.first)];
   for (std::size_t a = 0; a < n; ++a) {
     const std::size_t r = find(a);
     const double p = has_fixed[r] ? fixed_pressure[r]
@@ -80,10 +84,17 @@ CrackFluidStepResult advance_inviscid(const FluidMaterial& material, const Crack
       });
       m_new = rho0 * held;
     }
-    if (has_fixed[r]) result.mass_from_fixed += m_new - mass[a] - dt * source_of(a);
+    if (has_fixed[r]) {
+      result.mass_from_fixed += m_new - mass[a] - dt * source_of(a);
+      component_delivered[r] += m_new - mass[a] - dt * source_of(a);
+    }
     mass[a] = m_new;
     result.filled[a] = full;
     result.pressure[a] = p;
+  }
+  for (const auto& entry : fixed) {
+    const std::size_t r = find(entry.first);
+    result.delivered[entry.first] = component_delivered[r] / fixed_in_component[r];
   }
   return result;
 }
@@ -142,6 +153,7 @@ CrackFluidStepResult advance_crack_fluid(const FluidMaterial& material, const Cr
   };
 
   CrackFluidStepResult result;
+  result.delivered.assign(n, 0.0);
   std::vector<double> m_new(n);
   std::vector<Eigen::Index> unknown(n);
   const int max_rounds = 60, max_sweeps = 30;
@@ -197,6 +209,7 @@ CrackFluidStepResult advance_crack_fluid(const FluidMaterial& material, const Cr
     }
     // The masses from the fluxes of these pressures: conservative whatever the sweeps left.
     result.mass_from_fixed = 0;
+    result.delivered.assign(n, 0.0);
     for (std::size_t a = 0; a < n; ++a) m_new[a] = is_fixed[a] ? mass[a] : mass[a] + dt * source_of(a);
     for (std::size_t k = 0; k < net.links.size(); ++k) {
       if (transmissibility[k] == 0) continue;
@@ -204,8 +217,14 @@ CrackFluidStepResult advance_crack_fluid(const FluidMaterial& material, const Cr
       const double flow = dt * link_coefficient(k) * (p[a] - p[b]);  // a -> b
       if (!is_fixed[a]) m_new[a] -= flow;
       if (!is_fixed[b]) m_new[b] += flow;
-      if (is_fixed[a] && !is_fixed[b]) result.mass_from_fixed += flow;
-      if (is_fixed[b] && !is_fixed[a]) result.mass_from_fixed -= flow;
+      if (is_fixed[a] && !is_fixed[b]) {
+        result.mass_from_fixed += flow;
+        result.delivered[a] += flow;
+      }
+      if (is_fixed[b] && !is_fixed[a]) {
+        result.mass_from_fixed -= flow;
+        result.delivered[b] -= flow;
+      }
     }
     bool changed = false;
     for (std::size_t a = 0; a < n; ++a) {
@@ -226,6 +245,7 @@ CrackFluidStepResult advance_crack_fluid(const FluidMaterial& material, const Cr
     if (is_fixed[a]) {
       const double m_fixed = rho0 * (1 + p[a] / bulk[a]) * held_volume(a);
       result.mass_from_fixed += m_fixed - mass[a];
+      result.delivered[a] += m_fixed - mass[a];
       mass[a] = m_fixed;
     } else {
       mass[a] = m_new[a];

@@ -47,6 +47,8 @@ struct CrackFluidStepResult {
   std::vector<double> pressure;       // p_a' [Pa] (0 in unfilled cells)
   std::vector<std::uint8_t> filled;   // 1: the cell is full of fluid
   double mass_from_fixed = 0;         // what the fixed cells delivered this step [kg]
+  std::vector<double> delivered;      // per cell: what it delivered as a fixed cell [kg] (0 if not
+                                      // fixed; inviscid: a crack's delivery shared by its fixed cells)
   int active_set_rounds = 0;
 };
 

@@ -122,7 +122,7 @@ void read_fluids(const CaseContext& ctx, const MapView& root, RegionReader& regi
   if (auto section = root.get("coupling")) {
     const MapView m(ctx, *section);
     for (const char* key : {"wall_model", "slip", "mirror_walls", "wall_sampling", "crack_flow",
-                            "crack_inlet", "crack_inlet_pressure", "crack_injection_rate"})
+                            "crack_inlet", "crack_inlet_pressure", "crack_injection_rate", "crack_feed"})
       read_field(ctx, m, coupling_params(), key, spec.coupling, dimension);
     if (auto e = m.get("crack_flow");
         e && spec.coupling.crack_flow == CouplingSpec::CrackFlow::lubrication) {
@@ -134,10 +134,19 @@ void read_fluids(const CaseContext& ctx, const MapView& root, RegionReader& regi
         ctx.fail(e->key, e->path, "crack_flow: lubrication needs crack_inlet (where the fluid enters)");
       const bool pressure = spec.coupling.crack_inlet_pressure.has_value();
       const bool rate = spec.coupling.crack_injection_rate.has_value();
-      if (pressure == rate)
+      if (spec.coupling.crack_feed == CouplingSpec::CrackFeed::points) {
+        const Entry feed = *m.get("crack_feed");
+        if (pressure || rate)
+          ctx.fail(feed.key, feed.path,
+                   "crack_feed: points feeds the cracks from the fluid's points: give neither "
+                   "crack_inlet_pressure nor crack_injection_rate");
+        if (std::none_of(spec.fluids.begin(), spec.fluids.end(), [](const FluidSpec& f) { return f.region != nullptr; }))
+          ctx.fail(feed.key, feed.path, "crack_feed: points needs a fluid with points (a region)");
+      } else if (pressure == rate) {
         ctx.fail(e->key, e->path,
                  "crack_flow: lubrication needs one of crack_inlet_pressure (a held pressure) and "
                  "crack_injection_rate (a volume rate)");
+      }
     }
   }
   // A fluid without a region has no points: only the crack flow can carry it.
@@ -178,7 +187,7 @@ std::string fluids_yaml(const CaseSpec& spec) {
   }
   put("coupling:");
   for (const char* key :
-       {"wall_model", "slip", "mirror_walls", "wall_sampling", "crack_flow", "crack_inlet"})
+       {"wall_model", "slip", "mirror_walls", "wall_sampling", "crack_flow", "crack_inlet", "crack_feed"})
     put("  " + field_line(coupling_params(), key, spec.coupling, dim));
   if (spec.coupling.crack_inlet_pressure)
     put("  " + field_line(coupling_params(), "crack_inlet_pressure", spec.coupling, dim));

@@ -122,6 +122,11 @@ void check_static_case(const CaseContext& ctx, const MapView& root, const CaseSp
       ctx.fail(e.key, e.path, "crack_injection_rate needs the dynamic solver (a static solve has no "
                               "time to inject over): hold the inlet at crack_inlet_pressure");
     }
+    if (spec.coupling.crack_feed == CouplingSpec::CrackFeed::points) {
+      const Entry e = *coupling.get("crack_feed");
+      ctx.fail(e.key, e.path, "crack_feed: points needs the dynamic solver (the points' mass moves into "
+                              "the crack over time): use crack_inlet_pressure with the static solver");
+    }
     if (spec.fluids.empty() || !(spec.fluids[0].viscosity > 0)) {
       const Entry e = *coupling.get("crack_flow");
       ctx.fail(e.key, e.path, "the static crack flow solves the steady lubrication equation: give the "

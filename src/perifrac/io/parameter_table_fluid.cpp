@@ -188,6 +188,16 @@ const Section<CouplingSpec>& coupling_params() {
            .bounds = {B::positive},
            .doc = "crack flow (dynamic solver): fluid volume (at p = 0) fed into the inlet cell "
                   "per second [m^3/s; 2D: through the thickness]"},
+          {.key = "crack_feed", .type = T::choice,
+           .access = ChoiceAccess<C>{
+               [](const C& c) { return static_cast<int>(c.crack_feed); },
+               [](C& c, int i) { c.crack_feed = static_cast<C::CrackFeed>(i); }},
+           .bounds = {},
+           .doc = "crack flow: inlet (fed at crack_inlet by crack_inlet_pressure or "
+                  "crack_injection_rate) or points (dynamic solver: the fluid's points feed the "
+                  "crack cells they touch, at their pressure, and give up the mass; crack_inlet "
+                  "is then only where crack_reach is measured from)",
+           .choices = "inlet|points", .choice_noun = "crack feed"},
       }};
   return s;
 }

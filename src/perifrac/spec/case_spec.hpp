@@ -266,6 +266,12 @@ struct CouplingSpec {
   Vec3 crack_inlet = Vec3::Zero();
   std::optional<double> crack_inlet_pressure;
   std::optional<double> crack_injection_rate;
+  // Where the crack flow's fluid comes from: inlet (crack_inlet_pressure or
+  // crack_injection_rate at the cell nearest crack_inlet) or points: the fluid's points
+  // feed every crack cell they touch (a mouth), held at their pressure, and give up the
+  // mass it takes (docs/coupling.md, "Crack flow fed by the fluid's points").
+  enum class CrackFeed { inlet, points };
+  CrackFeed crack_feed = CrackFeed::inlet;
 };
 
 // The opening of a crack along a face segment (2D), written to CSV (docs/case-file.md).

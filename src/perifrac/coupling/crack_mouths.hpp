@@ -1,0 +1,41 @@
+#pragma once
+// Where the fluid's points meet the crack flow (coupling.crack_feed: points; docs/coupling.md,
+// "Crack flow fed by the fluid's points"). A crack cell whose current midpoint lies within
+// `radius` of free fluid points is a mouth: the crack flow holds it at their mean pressure
+// (above p_b, not below 0: a cavity holds no tension), and the mass the held cell delivers
+// into the crack is taken from those same points, at their volume (their density falls by
+// the mass over their volume), so points + crack conserve the fluid's mass exactly.
+// Held fluid points (hold_pressure) are reservoirs of fixed density: they do not feed.
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "perifrac/fluid/fluid_store.hpp"
+#include "perifrac/neighbors/cell_grid.hpp"
+
+namespace perifrac {
+
+template <int D>
+class CrackMouths {
+ public:
+  // The points as they stand (positions and densities); radius: how close a cell's midpoint
+  // must be to a point for the point to feed it [m].
+  CrackMouths(const FluidPoints<D>& points, const FluidMaterial& material, double radius);
+
+  // The mean pressure of the free points within radius of `at`; nothing if none.
+  std::optional<double> pressure(const Vec<D>& at) const;
+  // Takes `mass` [kg] (negative: gives) from the free points within radius of `at`, shared
+  // equally, each at its volume. Returns the mass taken (0 if no point is there).
+  double take(FluidPoints<D>& points, const Vec<D>& at, double mass) const;
+
+ private:
+  template <typename Visit>
+  void for_each_feeder(const Vec<D>& at, Visit&& visit) const;
+
+  const FluidPoints<D>& points_;
+  FluidMaterial material_;
+  double radius_;
+  CellGrid<D> grid_;
+};
+
+}  // namespace perifrac

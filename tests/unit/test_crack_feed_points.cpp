@@ -1,0 +1,82 @@
+// The crack flow fed by the fluid's points (coupling.crack_feed: points,
+// coupling/crack_mouths): water points in a well above a notch feed the notch's crack
+// cells they touch; the mass those cells take leaves the points, so points + crack hold
+// the fluid's mass to round-off, and the crack's own balance (injected = stored) holds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "perifrac/app/simulation.hpp"
+#include "perifrac/io/case_reader.hpp"
+
+namespace perifrac {
+namespace {
+
+// A confined PMMA block 104 x 75 mm (dx 4 mm) with a well 8 mm wide from its top face down
+// to y = 0.041 and a 10 mm notch below it; the well's water is pushed down at 0.1 m/s
+// (rate 8e-4 m^3/s through 8 mm), so no new slab is created within the run (one needs 4 mm).
+std::string well_case(long steps) {
+  return R"(dimension: 2
+thickness: 1
+discretization: {spacing: 0.004, horizon: 3}
+materials:
+  pmma: {model: lps, density: 1180, youngs_modulus: 2.8e9, poisson_ratio: 0.37,
+         fracture_toughness: 1.88e6, fracture_calibration: lattice}
+regions:
+  well: {box: {min: [0.0475, 0.041], max: [0.0565, 0.2]}}
+bodies:
+  - {name: block, material: pmma, region: {difference: {base: {box: {min: [0, 0], max: [0.104, 0.075]}}, minus: [well]}}}
+precracks:
+  - segment: [[0.052, 0.042], [0.052, 0.031]]
+boundary_conditions:
+  - {name: top, region: {box: {min: [0, 0.071], max: [0.104, 0.075]}}, fixed: [y]}
+  - {name: left, region: {box: {min: [0, 0], max: [0.008, 0.075]}}, body_force: [1.25e8, 0], ramp_steps: 500}
+  - {name: right, region: {box: {min: [0.096, 0], max: [0.104, 0.075]}}, body_force: [-1.25e8, 0], ramp_steps: 500}
+fluids:
+  - name: water
+    region: {box: {min: [0.0475, 0.041], max: [0.0565, 0.075]}}
+    rho0: 1000
+    sound_speed: 600
+    viscosity: 1e-3
+    C_l: 0.5
+    C_q: 0.5
+    inflow: {region: {box: {min: [0.0475, 0.057], max: [0.0565, 0.2]}}, velocity: [0, -1], rate: 8e-4}
+coupling: {crack_flow: lubrication, crack_feed: points, crack_inlet: [0.052, 0.041]}
+time: {steps: )" + std::to_string(steps) + "}\n";
+}
+
+double point_mass(const Simulation<2>& sim) {
+  double m = 0;
+  for (double mass : sim.fluid()->points().mass) m += mass;
+  return m;
+}
+
+TEST(CrackFeedPoints, PointsFeedTheCrackAndTheMassIsConserved) {
+  const CaseSpec spec = read_case_text(well_case(4000), "well.yaml");
+  Simulation<2> sim(spec);
+  sim.initialise();
+  const auto* crack = sim.crack_flow();
+  ASSERT_NE(crack, nullptr);
+  const std::size_t points = sim.fluid()->points().size();
+  const double initial = point_mass(sim);
+  std::size_t most_mouths = 0;
+  for (long s = 0; s < sim.total_steps(); ++s) {
+    sim.step();
+    most_mouths = std::max(most_mouths, crack->mouth_cells());
+    if (s % 250 != 0) continue;
+    // Points + crack: the fluid's mass, to round-off (no slab is created: same points).
+    ASSERT_EQ(sim.fluid()->points().size(), points);
+    ASSERT_NEAR(point_mass(sim) + crack->stored_mass(), initial, 1e-12 * initial) << "step " << s;
+    // The crack's balance: what it took from the points is what it stores.
+    ASSERT_NEAR(crack->injected_mass(), crack->stored_mass(), 1e-12 * initial) << "step " << s;
+  }
+  EXPECT_GE(most_mouths, 1u);  // the notch's top cell touches the well's water
+  // The water pushed into the well has gone into the notch: a real share of a point's mass.
+  const double point = 1000.0 * 0.004 * 0.004;
+  EXPECT_GT(crack->stored_mass(), 0.01 * point);
+  EXPECT_GT(crack->fluid_reach(), 0.0);
+}
+
+}  // namespace
+}  // namespace perifrac
