@@ -73,6 +73,13 @@ foreach(example ${PERIFRAC_EXAMPLES})
   set_tests_properties(example_check_${example} example_run_${example}
                        PROPERTIES LABELS examples ENVIRONMENT OMP_NUM_THREADS=1)
 endforeach()
+# The default example as the quick start runs it, whole (~25 s on two threads): the crack
+# grows and its fluid follows it to the tip (tests/examples/default_example.py).
+add_test(NAME example_default_whole_run
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/examples/default_example.py
+                 $<TARGET_FILE:perifrac> ${CMAKE_SOURCE_DIR}/examples/fluid_fracture.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/examples/default_whole_run)
+set_tests_properties(example_default_whole_run PROPERTIES LABELS examples TIMEOUT 600)
 
 # Distributed runs (issue 21): bit-identical to one rank at 2, 3 and 4 ranks (oversubscribed
 # on this 2-core machine: correctness, not speed), and refusals of what is not distributed.
