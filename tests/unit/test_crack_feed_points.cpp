@@ -16,7 +16,7 @@ namespace {
 // A confined PMMA block 104 x 75 mm (dx 4 mm) with a well 8 mm wide from its top face down
 // to y = 0.041 and a 10 mm notch below it; the well's water is pushed down at 0.1 m/s
 // (rate 8e-4 m^3/s through 8 mm), so no new slab is created within the run (one needs 4 mm).
-std::string well_case(long steps) {
+std::string well_case(long steps, double buffer_bottom = 0.057) {
   return R"(dimension: 2
 thickness: 1
 discretization: {spacing: 0.004, horizon: 3}
@@ -41,7 +41,7 @@ fluids:
     viscosity: 1e-3
     C_l: 0.5
     C_q: 0.5
-    inflow: {region: {box: {min: [0.0475, 0.057], max: [0.0565, 0.2]}}, velocity: [0, -1], rate: 8e-4}
+    inflow: {region: {box: {min: [0.0475, )" + std::to_string(buffer_bottom) + R"(], max: [0.0565, 0.2]}}, velocity: [0, -1], rate: 8e-4}
 coupling: {crack_flow: lubrication, crack_feed: points, crack_inlet: [0.052, 0.041]}
 time: {steps: )" + std::to_string(steps) + "}\n";
 }
@@ -76,6 +76,21 @@ TEST(CrackFeedPoints, PointsFeedTheCrackAndTheMassIsConserved) {
   const double point = 1000.0 * 0.004 * 0.004;
   EXPECT_GT(crack->stored_mass(), 0.01 * point);
   EXPECT_GT(crack->fluid_reach(), 0.0);
+}
+
+// An inflow's buffer is a piston of one state (its points take the downstream slab's density
+// each step), so mass taken from it would come back: with the whole well a buffer, nothing
+// feeds the notch, and the fluid's mass is still the points' alone.
+TEST(CrackFeedPoints, TheBufferDoesNotFeed) {
+  const CaseSpec spec = read_case_text(well_case(1500, 0.041), "well.yaml");
+  Simulation<2> sim(spec);
+  sim.initialise();
+  const auto* crack = sim.crack_flow();
+  for (long s = 0; s < sim.total_steps(); ++s) {
+    sim.step();
+    ASSERT_EQ(crack->mouth_cells(), 0u) << "step " << s;
+  }
+  EXPECT_EQ(crack->stored_mass(), 0.0);
 }
 
 }  // namespace

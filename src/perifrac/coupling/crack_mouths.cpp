@@ -14,7 +14,9 @@ template <int D>
 template <typename Visit>
 void CrackMouths<D>::for_each_feeder(const Vec<D>& at, Visit&& visit) const {
   grid_.for_each_within(at, radius_, [&](Index i) {
-    if (!(points_.flags[i] & kFluidHeld)) visit(i);
+    // Held points keep their density and an inflow's buffer takes its downstream slab's each
+    // step (fluid_inflow): mass taken from either would come back, so neither feeds.
+    if (!(points_.flags[i] & (kFluidHeld | kFluidPrescribed))) visit(i);
   });
 }
 

@@ -5,7 +5,8 @@
 // (above p_b, not below 0: a cavity holds no tension), and the mass the held cell delivers
 // into the crack is taken from those same points, at their volume (their density falls by
 // the mass over their volume), so points + crack conserve the fluid's mass exactly.
-// Held fluid points (hold_pressure) are reservoirs of fixed density: they do not feed.
+// Held fluid points (hold_pressure) are reservoirs of fixed density, and an inflow's buffer a
+// piston of one state: they do not feed (the free points downstream of a buffer do).
 #include <optional>
 #include <utility>
 #include <vector>
