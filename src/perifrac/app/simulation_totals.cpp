@@ -31,7 +31,6 @@ double Simulation<D>::external_power() const {
   return power.value();
 }
 
-
 template <int D>
 void Simulation<D>::check_energy_growth() const {
   ExactSum kinetic_sum, mass_sum;  // exact: every rank judges the same total
@@ -60,7 +59,6 @@ void Simulation<D>::check_energy_growth() const {
                                    kinetic, ratio, initial_energy_, external_work_));
 }
 
-
 template <int D>
 EnergyReport Simulation<D>::energies() const {
   EnergyReport report;
@@ -79,7 +77,6 @@ EnergyReport Simulation<D>::energies() const {
   if (contact_) report.contact = contact_->energy(points_, bonds_);
   return report;
 }
-
 
 template <int D>
 double Simulation<D>::max_damage() const {

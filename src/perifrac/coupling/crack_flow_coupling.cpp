@@ -87,7 +87,7 @@ void CrackFlowCoupling<D>::advance(double dt, const PointStore<D>& points, const
     fixed.emplace_back(static_cast<Index>(inlet), *options_.inlet_pressure);
   }
   // Mouths: open cells the fluid's points touch, held at the points' pressure.
-  std::vector<Vec<D>> mouth_at;
+  std::vector<std::pair<std::size_t, Vec<D>>> found_mouths;  // (cell, current midpoint)
   if (mouths)
     for (std::size_t k = 0; k < n; ++k) {
       const auto& c = cells_.cells[k];
@@ -95,7 +95,7 @@ void CrackFlowCoupling<D>::advance(double dt, const PointStore<D>& points, const
       const Vec<D> at = 0.5 * (points.position[c.i] + points.position[c.j]);
       if (const auto p = mouths->pressure(at)) {
         fixed.emplace_back(static_cast<Index>(k), *p);
-        mouth_at.push_back(at);
+        found_mouths.emplace_back(k, at);
       }
     }
   if (dt > 0) {
@@ -103,8 +103,7 @@ void CrackFlowCoupling<D>::advance(double dt, const PointStore<D>& points, const
     pressure_ = step.pressure;
     filled_ = step.filled;
     injected_mass_ += source.empty() ? step.mass_from_fixed : dt * source[inlet];
-    for (std::size_t m = 0; m < mouth_at.size(); ++m)
-      mouth_deliveries_.emplace_back(mouth_at[m], step.delivered[fixed[fixed.size() - mouth_at.size() + m].first]);
+    for (const auto& [cell, at] : found_mouths) mouth_deliveries_.emplace_back(at, step.delivered[cell]);
   } else {  // the pressures of the stored masses, nothing moves
     filled_.assign(n, 0);
     for (std::size_t k = 0; k < n; ++k) {

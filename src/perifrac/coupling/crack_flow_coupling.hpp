@@ -50,7 +50,7 @@ class CrackFlowCoupling {
                std::int64_t broken_count = -1, const CrackMouths<D>* mouths = nullptr);
   // The last advance's mouths: (the cell's current midpoint, the mass it delivered [kg]).
   const std::vector<std::pair<Vec<D>, double>>& mouth_deliveries() const { return mouth_deliveries_; }
-  // Mouth cells of the last advance, and the volume (at rho(0)) the points have given so far.
+  // How many cells the points fed in the last advance (what they gave: injected_volume()).
   std::size_t mouth_cells() const { return mouth_deliveries_.size(); }
   // force (density) += the pressure loads on the crack faces of the last evaluation.
   void add_loads(const PointStore<D>& points, std::vector<Vec<D>>& force) const;

@@ -33,16 +33,14 @@ std::optional<double> CrackMouths<D>::pressure(const Vec<D>& at) const {
 }
 
 template <int D>
-double CrackMouths<D>::take(FluidPoints<D>& points, const Vec<D>& at, double mass) const {
+void CrackMouths<D>::take(FluidPoints<D>& points, const Vec<D>& at, double mass) const {
   std::vector<Index> feeders;
   for_each_feeder(at, [&](Index i) { feeders.push_back(i); });
-  if (feeders.empty()) return 0;
   const double share = mass / static_cast<double>(feeders.size());
   for (const Index i : feeders) {
     points.mass[i] -= share;
     points.density[i] = points.mass[i] / points.volume[i];
   }
-  return mass;
 }
 
 template class CrackMouths<2>;

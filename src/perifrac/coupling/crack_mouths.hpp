@@ -26,8 +26,8 @@ class CrackMouths {
   // The mean pressure of the free points within radius of `at`; nothing if none.
   std::optional<double> pressure(const Vec<D>& at) const;
   // Takes `mass` [kg] (negative: gives) from the free points within radius of `at`, shared
-  // equally, each at its volume. Returns the mass taken (0 if no point is there).
-  double take(FluidPoints<D>& points, const Vec<D>& at, double mass) const;
+  // equally, each at its volume (at a mouth, pressure() found them: the same points).
+  void take(FluidPoints<D>& points, const Vec<D>& at, double mass) const;
 
  private:
   template <typename Visit>

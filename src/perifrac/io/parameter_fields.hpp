@@ -49,6 +49,23 @@ struct ChoiceAccess {
   void (*set)(S&, int);
 };
 
+// The ChoiceAccess of an enum member of S (the choice's index is the enumerator's value):
+// enum_choice<&CouplingSpec::crack_feed>().
+template <class T>
+struct MemberOf;
+template <class S, class E>
+struct MemberOf<E S::*> {
+  using Struct = S;
+  using Type = E;
+};
+template <auto Member>
+ChoiceAccess<typename MemberOf<decltype(Member)>::Struct> enum_choice() {
+  using S = typename MemberOf<decltype(Member)>::Struct;
+  using E = typename MemberOf<decltype(Member)>::Type;
+  return {[](const S& s) { return static_cast<int>(s.*Member); },
+          [](S& s, int i) { s.*Member = static_cast<E>(i); }};
+}
+
 // A number below the struct's own members (MaterialSpec::influence.alpha).
 template <class S>
 struct NumberAccess {

@@ -151,9 +151,7 @@ const Section<CouplingSpec>& coupling_params() {
       "coupling", "coupling",
       {
           {.key = "wall_model", .type = T::choice,
-           .access = ChoiceAccess<C>{
-               [](const C& c) { return static_cast<int>(c.wall_model); },
-               [](C& c, int i) { c.wall_model = static_cast<C::WallModel>(i); }},
+           .access = enum_choice<&C::wall_model>(),
            .bounds = {},
            .doc = "adami (extrapolated wall pressure) or paper (the fluid point's own stress)",
            .choices = "adami|paper", .choice_noun = "wall model"},
@@ -165,17 +163,13 @@ const Section<CouplingSpec>& coupling_params() {
           {.key = "mirror_walls", .type = T::boolean, .access = &C::mirror_walls, .bounds = {},
            .doc = "mirror images of the solid (symmetry planes) are walls of the fluid"},
           {.key = "wall_sampling", .type = T::choice,
-           .access = ChoiceAccess<C>{
-               [](const C& c) { return static_cast<int>(c.wall_sampling); },
-               [](C& c, int i) { c.wall_sampling = static_cast<C::WallSampling>(i); }},
+           .access = enum_choice<&C::wall_sampling>(),
            .bounds = {},
            .doc = "a solid at another spacing than the fluid: fluid_lattice (walls sampled on "
                   "the fluid's lattice) or solid_points (its own points, with their volumes)",
            .choices = "fluid_lattice|solid_points", .choice_noun = "wall sampling"},
           {.key = "crack_flow", .type = T::choice,
-           .access = ChoiceAccess<C>{
-               [](const C& c) { return static_cast<int>(c.crack_flow); },
-               [](C& c, int i) { c.crack_flow = static_cast<C::CrackFlow>(i); }},
+           .access = enum_choice<&C::crack_flow>(),
            .bounds = {},
            .doc = "none (the paper's fluid points only) or lubrication (cubic-law flow on the "
                   "broken bonds' crack cells)",
@@ -189,9 +183,7 @@ const Section<CouplingSpec>& coupling_params() {
            .doc = "crack flow (dynamic solver): fluid volume (at p = 0) fed into the inlet cell "
                   "per second [m^3/s; 2D: through the thickness]"},
           {.key = "crack_feed", .type = T::choice,
-           .access = ChoiceAccess<C>{
-               [](const C& c) { return static_cast<int>(c.crack_feed); },
-               [](C& c, int i) { c.crack_feed = static_cast<C::CrackFeed>(i); }},
+           .access = enum_choice<&C::crack_feed>(),
            .bounds = {},
            .doc = "crack flow: inlet (fed at crack_inlet by crack_inlet_pressure or "
                   "crack_injection_rate) or points (dynamic solver: the fluid's points feed the "

@@ -15,8 +15,7 @@ const Section<TimeSpec>& time_params() {
       "time", "time",
       {
           {.key = "solver", .type = T::choice,
-           .access = ChoiceAccess<S>{[](const S& t) { return static_cast<int>(t.solver); },
-                                     [](S& t, int i) { t.solver = static_cast<SolverKind>(i); }},
+           .access = enum_choice<&S::solver>(),
            .bounds = {},
            .doc = "dynamic (velocity Verlet) or static (adaptive dynamic relaxation)",
            .choices = "dynamic|static", .choice_noun = "solver"},

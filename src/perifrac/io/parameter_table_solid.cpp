@@ -48,8 +48,7 @@ const Section<MaterialSpec>& material_params() {
       "materials", "materials.NAME",
       {
           {.key = "model", .type = T::choice,
-           .access = ChoiceAccess<M>{[](const M& m) { return static_cast<int>(m.model); },
-                                     [](M& m, int i) { m.model = static_cast<SolidModel>(i); }},
+           .access = enum_choice<&M::model>(),
            .bounds = {}, .doc = "the solid law (docs/models.md)",
            .choices = "lps|pmb|correspondence", .choice_noun = "model"},
           {.key = "density", .type = T::number, .access = &M::density, .bounds = {B::positive},

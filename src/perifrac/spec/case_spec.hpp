@@ -200,7 +200,8 @@ struct InflowSpec {
   // Pressure-controlled source: a reservoir held at this pressure [Pa, above p_b] behind the
   // buffer, fed through the fluid's acoustic impedance rho0 c0 (the characteristic inflow
   // condition, docs/coupling.md "Inflow"); the piston moves along `velocity`'s direction at
-  // max(0, (p - p_buffer) / (rho0 c0)), so it stops when what it fills reaches p. Excludes rate.
+  // (p - p_buffer) / (rho0 c0), so it stops when what it fills reaches p and retreats above
+  // it, never behind its start. Excludes rate.
   std::optional<double> pressure;
   // With pressure: the reservoir's pressure rises linearly from 0 to `pressure` over this
   // time [s] (a pressurisation rate, as in a laboratory breakdown test); 0: at once.
