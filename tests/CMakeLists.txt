@@ -99,6 +99,12 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_restart.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/plate_tension.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart
                    1200 600 3:2 1:3 2:1)
+  # The bilinear softening law: the bonds' peak stretch stays with their owners and travels
+  # in the checkpoint (written at 3 ranks, read at 2).
+  add_test(NAME mpi_checkpoint_bilinear_law
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_restart.py $<TARGET_FILE:perifrac>
+                   ${CMAKE_SOURCE_DIR}/examples/plate_tension.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart_bilinear
+                   1200 600 3:2 -- --set materials.pmma.fracture_law=bilinear)
   # The static solver (exact global sums in the relaxation) with symmetry planes (each rank
   # makes the mirror images it holds): Sneddon's crack, and its checkpoints across rank counts.
   add_test(NAME mpi_identity_sneddon_static
@@ -119,7 +125,8 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_refusal.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/dam_break_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_refusal fluids)
   set_tests_properties(mpi_identity_plate_crack mpi_identity_lammps_cube mpi_refuses_fluid
-                       mpi_checkpoint_other_rank_count mpi_identity_sneddon_static mpi_checkpoint_static_mirrors
+                       mpi_checkpoint_other_rank_count mpi_checkpoint_bilinear_law
+                       mpi_identity_sneddon_static mpi_checkpoint_static_mirrors
                        mpi_overwrite_removes_pieces mpi_errors_collective
                        PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 600)  # a deadlock fails, not hangs
 endif()

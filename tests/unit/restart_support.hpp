@@ -154,8 +154,17 @@ time: {steps: 20}
 output: {frame_every: 30, series_every: 5}
 )";
 
+// The solid case with bonds that soften (fracture_law: bilinear): their peak stretch is state.
+inline std::string solid_bilinear() {
+  std::string yaml = kSolid;
+  const std::string from = "critical_stretch: 0.001}";
+  yaml.replace(yaml.find(from), from.size(), "critical_stretch: 0.001, fracture_law: bilinear, softening_ratio: 4}");
+  return yaml;
+}
+
 inline std::vector<RestartCase> restart_cases() {
   return {{"solid_dynamic", kSolid, 150, 0},
+          {"solid_bilinear", solid_bilinear(), 150, 0},
           {"solid_dynamic_3d", kSolid3d, 40, 0},
           {"static_adr", kStatic, 100, 4, "time.max_iterations"},
           {"fluid_inflow", kFluid, 150, 0},

@@ -22,6 +22,8 @@ MaterialSpec material_for(const ToughnessTableRow& row, FractureSpec::Calibratio
   m.fracture.kind = FractureSpec::Kind::toughness;
   m.fracture.value = 1e6;
   m.fracture.calibration = calibration;
+  m.fracture.law = row.law;
+  if (row.law == FractureSpec::Law::bilinear) m.fracture.softening_ratio = row.softening_ratio;
   return m;
 }
 
@@ -46,9 +48,11 @@ TEST(ToughnessCalibration, CalibratedCriticalStretchIsRawOverTheTableRatio) {
     EXPECT_FALSE(raw.toughness_calibrated);
     EXPECT_DOUBLE_EQ(raw.toughness_ratio, 1.0);
     EXPECT_TRUE(cal.toughness_calibrated);
-    EXPECT_DOUBLE_EQ(cal.critical_stretch_raw, raw.critical_stretch);
+    EXPECT_DOUBLE_EQ(cal.critical_stretch_raw, raw.critical_stretch_raw);
     EXPECT_DOUBLE_EQ(cal.toughness_ratio, row.ratio);
+    // (bilinear: both ends of the softening branch, s_0 and s_1, by the same beta)
     EXPECT_DOUBLE_EQ(cal.critical_stretch, raw.critical_stretch / row.ratio);
+    EXPECT_DOUBLE_EQ(cal.softening_onset, raw.softening_onset / row.ratio);
   }
 }
 
@@ -95,6 +99,26 @@ TEST(ToughnessCalibration, OutsideTheTableIsAnErrorNotAGuess) {
   MaterialSpec m = material_for(toughness_table().front(), FractureSpec::Calibration::lattice);
   EXPECT_THROW(make_material_law(m, toughness_table().front().dimension, 8e-3, 1.0, 8.0, 0.0),
                std::invalid_argument);
+}
+
+TEST(ToughnessCalibration, EachLawHasItsOwnRowsAndTheBilinearItsRatio) {
+  // The bilinear law's rows are measured at one softening ratio: it is looked up there, and
+  // another ratio is an error naming the measured one, not the brittle row.
+  ToughnessQuery brittle = lps_2d(3, 0);
+  ToughnessQuery bilinear = brittle;
+  bilinear.law = FractureSpec::Law::bilinear;
+  bilinear.softening_ratio = 4;
+  const ToughnessRatio b = lattice_toughness_ratio(brittle), s = lattice_toughness_ratio(bilinear);
+  ASSERT_TRUE(b.error.empty()) << b.error;
+  ASSERT_TRUE(s.error.empty()) << s.error;
+  EXPECT_NE(b.ratio, s.ratio);
+  bilinear.softening_ratio = 6;
+  const ToughnessRatio other = lattice_toughness_ratio(bilinear);
+  EXPECT_NE(other.error.find("measured softening_ratio: 4"), std::string::npos) << other.error;
+  ToughnessQuery bilinear_3d = bilinear;
+  bilinear_3d.dimension = 3;
+  bilinear_3d.softening_ratio = 4;
+  EXPECT_FALSE(lattice_toughness_ratio(bilinear_3d).error.empty());
 }
 
 }  // namespace

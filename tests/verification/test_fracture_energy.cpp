@@ -75,6 +75,7 @@ struct FractureCase {
   int dimension;
   SolidModel model;
   InfluenceKind influence;
+  FractureSpec::Law law = FractureSpec::Law::brittle;  // bilinear: its work is the brittle bond's
 };
 
 // Readable test names in CTest (instead of the parameter's bytes).
@@ -109,6 +110,7 @@ SeparationResult separate(const FractureCase& c, int ligament, double speed_fact
   material.fracture.kind = FractureSpec::Kind::energy;
   material.fracture.value = kGc;
   material.fracture.calibration = FractureSpec::Calibration::none;  // the energy argument's s_c
+  material.fracture.law = c.law;
 
   const double length = 2 * kHalfLength * kDx, lateral = width * kDx;
   const double x0 = kHalfLength * kDx, delta = spec.horizon();
@@ -217,8 +219,8 @@ SeparationResult separate_case(const FractureCase& c, double speed_factor) {
 }
 
 std::string case_label(const FractureCase& c) {
-  return fmt::format("{}D {} {}", c.dimension, c.model == SolidModel::lps ? "lps" : "pmb",
-                     influence_name(c.influence));
+  return fmt::format("{}D {} {}{}", c.dimension, c.model == SolidModel::lps ? "lps" : "pmb",
+                     influence_name(c.influence), c.law == FractureSpec::Law::bilinear ? " bilinear" : "");
 }
 
 void PrintTo(const FractureCase& c, std::ostream* os) { *os << case_label(c); }
@@ -249,6 +251,23 @@ std::vector<FractureCase> all_cases() {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, FractureEnergy, ::testing::ValuesIn(all_cases()),
+                         [](const auto& param_info) {
+                           const FractureCase& c = param_info.param;
+                           return fmt::format("d{}_{}_{}", c.dimension,
+                                              c.model == SolidModel::lps ? "lps" : "pmb",
+                                              influence_name(c.influence));
+                         });
+
+// The bilinear softening law (fracture_law: bilinear) keeps the brittle bond's work, so the
+// plane dissipates the same G_c: its bonds soften from s_0 = s_c / sqrt(8) and break at
+// s_c sqrt(8), and the energy balance counts what the softened bonds still store.
+INSTANTIATE_TEST_SUITE_P(Bilinear, FractureEnergy,
+                         ::testing::Values(FractureCase{2, SolidModel::lps, InfluenceKind::gaussian,
+                                                        FractureSpec::Law::bilinear},
+                                           FractureCase{2, SolidModel::pmb, InfluenceKind::constant,
+                                                        FractureSpec::Law::bilinear},
+                                           FractureCase{3, SolidModel::lps, InfluenceKind::constant,
+                                                        FractureSpec::Law::bilinear}),
                          [](const auto& param_info) {
                            const FractureCase& c = param_info.param;
                            return fmt::format("d{}_{}_{}", c.dimension,

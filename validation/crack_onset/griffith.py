@@ -16,6 +16,7 @@ factor F = sqrt(sec(pi a / 2W)) (a strip of width 2W; the square plate is a litt
 compliant, so this under-corrects by about 1-2 % at a / W = 0.2).
 
 usage: griffith.py [--dx 0.002] [--half-width 0.2] [--out DIR] [--perifrac PATH] [--threads N]
+                   [--law brittle|bilinear] [--softening-ratio R]
                    [--calibration lattice|none] [--viscosity MU]
 Writes DIR/metrics.json (reported: no tolerance yet, see docs/fracture-calibration.md) and
 DIR/griffith.png (p and a against V, with the closed forms).
@@ -38,11 +39,16 @@ E, NU, RHO, K_IC = 2.8e9, 0.37, 1180.0, 1.88e6   # PMMA, as validation/kgd
 A0 = 0.01                                         # precrack half-length [m]
 
 
-def case(dx: float, w: float, calibration: str, viscosity: float, rate: float, end: float) -> dict:
+def case(dx: float, w: float, calibration: str, viscosity: float, rate: float, end: float,
+         law: str = "brittle", softening_ratio: float = 8.0) -> dict:
+    material = {"model": "lps", "density": RHO, "youngs_modulus": E, "poisson_ratio": NU,
+                "fracture_toughness": K_IC, "fracture_calibration": calibration}
+    if law == "bilinear":
+        material.update({"fracture_calibration": "none", "fracture_law": "bilinear",
+                         "softening_ratio": softening_ratio})
     return {"dimension": 2, "thickness": 1,
             "discretization": {"spacing": dx, "horizon": 3},
-            "materials": {"pmma": {"model": "lps", "density": RHO, "youngs_modulus": E, "poisson_ratio": NU,
-                                   "fracture_toughness": K_IC, "fracture_calibration": calibration}},
+            "materials": {"pmma": material},
             "bodies": [{"name": "plate", "material": "pmma", "region": {"box": {"min": [-w, -w], "max": [w, w]}}}],
             "precracks": [{"segment": [[-A0, 0.0], [A0, 0.0]]}],
             "fluids": [{"name": "fluid", "rho0": 1000, "sound_speed": 1500, "viscosity": viscosity}],
@@ -57,6 +63,8 @@ def main() -> int:
     ap.add_argument("--half-width", type=float, default=0.2)
     ap.add_argument("--calibration", default="lattice")
     ap.add_argument("--viscosity", type=float, default=0.0)
+    ap.add_argument("--law", default="brittle", choices=["brittle", "bilinear"])
+    ap.add_argument("--softening-ratio", type=float, default=8.0)
     ap.add_argument("--out", type=Path, default=Path("out/validation/griffith"))
     ap.add_argument("--perifrac", type=Path, default=REPO / "build" / "perifrac")
     ap.add_argument("--threads", type=int, default=1)
@@ -70,7 +78,8 @@ def main() -> int:
         p_end = K_IC / math.sqrt(math.pi * 4 * A0)
         v_end = 2 * math.pi * p_end * (4 * A0) ** 2 / e_prime
         end = 0.009 * w / 0.2  # 9 ms at W = 0.2 m: ~55 transits of W at 1.2 km/s
-        c = case(args.dx, w, args.calibration, args.viscosity, v_end / end, end)
+        c = case(args.dx, w, args.calibration, args.viscosity, v_end / end, end, args.law,
+                 args.softening_ratio)
         path = args.out / "griffith.yaml"
         path.write_text(yaml.safe_dump(c, sort_keys=False))
         run = subprocess.run([str(args.perifrac), "run", str(path), "-o", str(args.out / "run"), "--overwrite",
@@ -95,7 +104,10 @@ def main() -> int:
     p_ref = (2 * e_prime * g_c ** 2 / (math.pi * v[win])) ** (1 / 3)
     a_ref = (e_prime * v[win] ** 2 / (4 * math.pi * g_c)) ** (1 / 3)
     k_over = p[win] * np.sqrt(math.pi * a[win]) * np.sqrt(1 / np.cos(math.pi * a[win] / (2 * w))) / K_IC
-    m = {"dx": dx, "half_width": w, "calibration": args.calibration, "viscosity": args.viscosity,
+    calibration = "none" if args.law == "bilinear" else args.calibration
+    m = {"dx": dx, "half_width": w, "calibration": calibration, "law": args.law,
+         "softening_ratio": args.softening_ratio if args.law == "bilinear" else None,
+         "viscosity": args.viscosity,
          "window_start": float(t[grown[0]]), "final_half_length": float(a[-1]),
          "pressure_rel_error_mean_signed": float(np.mean(p[win] / p_ref - 1)),
          "pressure_rel_error_mean_abs": float(np.mean(np.abs(p[win] / p_ref - 1))),
@@ -122,7 +134,8 @@ def main() -> int:
         x.grid(alpha=0.3)
         x.legend(fontsize=8)
     fig.suptitle(f"volume-controlled Griffith crack, dx = {dx * 1e3:g} mm, plate 2W = {2 * w:g} m, "
-                 f"calibration {args.calibration}, viscosity {args.viscosity:g}")
+                 f"{args.law}{f' (ratio {args.softening_ratio:g})' if args.law == 'bilinear' else ''}, "
+                 f"calibration {calibration}, viscosity {args.viscosity:g}")
     fig.tight_layout()
     fig.savefig(args.out / "griffith.png", dpi=100)
     return 0

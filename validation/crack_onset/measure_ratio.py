@@ -4,7 +4,7 @@ stretch (strip.py) for every model, dimension, influence function, m = delta/dx 
 lattice angle, and regenerates the table the calibrated criterion uses.
 
 usage: measure_ratio.py [--only TEXT ...] [--jobs N] [--out DIR] [--perifrac PATH]
-                        [--spacings | --calibrated | --self-test] [--write-table] [--markdown]
+                        [--spacings | --calibrated | --bilinear | --self-test] [--write-table] [--markdown]
                         [--plot PNG]
 
 Writes ratio_table.csv beside this file (one row per combination: beta at one horizon of
@@ -36,7 +36,7 @@ from strip import run_strip, strip_case  # noqa: E402
 MODELS = ("lps", "pmb", "correspondence")
 INFLUENCES = ("gaussian", "constant", "inverse_distance")
 HORIZONS = (3, 4, 6)
-COLUMNS = ("model", "calibration", "dimension", "influence", "m", "angle", "dx", "nu", "beta", "beta_first_bond",
+COLUMNS = ("model", "calibration", "law", "softening_ratio", "height_horizons", "dimension", "influence", "m", "angle", "dx", "nu", "beta", "beta_first_bond",
            "beta_onset", "beta_4delta", "D_over_Gc", "speed_over_cs", "g_fit_rms", "valid", "g_end_ratio", "points", "steps", "wall_seconds", "status")
 ENUM = {"lps": "M::lps", "pmb": "M::pmb", "correspondence": "M::correspondence",
         "gaussian": "I::gaussian", "constant": "I::constant", "inverse_distance": "I::inverse_distance"}
@@ -61,6 +61,16 @@ def spacing_study():
                    "height_horizons": horizons}
 
 
+def bilinear_set():
+    # fracture_law: bilinear at softening_ratio 4 (lps and pmb; correspondence has no softening).
+    # Its cohesive zone is several horizons long, so the strip is twice as tall (12 horizons:
+    # at 6, the zone spans the strip and the front jumps); 2D at m = 3 and 4 (a 12-horizon
+    # strip at m = 6 or in 3D costs 10-20 minutes a run).
+    for model, influence, m, angle in itertools.product(("lps", "pmb"), INFLUENCES, (3, 4), (0.0, 45.0)):
+        yield {"model": model, "dim": 2, "influence": influence, "m": m, "angle": angle, "dx": 1e-3,
+               "law": "bilinear", "softening_ratio": 4.0, "height_horizons": 12.0}
+
+
 def calibrated_set():
     for dim, model, angle in ((2, "lps", 0.0), (2, "lps", 45.0), (2, "pmb", 0.0), (3, "lps", 0.0), (3, "pmb", 0.0)):
         yield {"model": model, "dim": dim, "influence": "gaussian", "m": 3, "angle": angle, "dx": 1e-3,
@@ -69,13 +79,15 @@ def calibrated_set():
 
 def name(c: dict) -> str:
     return (f"{c['dim']}d_{c['model']}_{c['influence']}_m{c['m']}_a{int(c['angle'])}_dx{c['dx'] * 1e3:g}mm"
+            + (f"_bilinear{c['softening_ratio']:g}" if c.get("law") == "bilinear" else "")
             + ("_calibrated" if c.get("calibration") == "lattice" else ""))
 
 
 def measure(c: dict, out: Path, perifrac: Path) -> dict:
     case, info = strip_case(c["model"], c["dim"], c["influence"], c["m"], c["angle"], c["dx"],
                             calibration=c.get("calibration", "none"),
-                            height_horizons=c.get("height_horizons", 6.0))
+                            height_horizons=c.get("height_horizons", 6.0), law=c.get("law", "brittle"),
+                            softening_ratio=c.get("softening_ratio", 4.0))
     try:
         r = run_strip(case, info, out / name(c), perifrac)
     except Exception as error:  # one failed run must not lose the others
@@ -93,8 +105,10 @@ def write_table(rows: list[dict]) -> None:
     for r in rows:
         if not r.get("beta") or str(r.get("valid")) != "True":
             continue
+        law = r.get("law") or "brittle"
+        ratio = float(r.get("softening_ratio") or 0) if law == "bilinear" else 0.0
         lines.append(f"      {{{ENUM[r['model']]}, {r['dimension']}, {ENUM[r['influence']]}, {float(r['m']):g}, "
-                     f"{float(r['angle']):g}, {float(r['beta']):.4f}}},")
+                     f"{float(r['angle']):g}, {float(r['beta']):.4f}, L::{law}, {ratio:g}}},")
     text = (HERE / "toughness_table.cpp.in").read_text().replace("@ROWS@", "\n".join(lines))
     (REPO / "src/perifrac/solid/toughness_table.cpp").write_text(text)
     print(f"wrote {len(lines)} rows to src/perifrac/solid/toughness_table.cpp")
@@ -147,6 +161,8 @@ def main() -> int:
     ap.add_argument("--perifrac", type=Path, default=REPO / "build" / "perifrac")
     ap.add_argument("--spacings", action="store_true")
     ap.add_argument("--calibrated", action="store_true")
+    ap.add_argument("--bilinear", action="store_true",
+                    help="the table of fracture_law: bilinear (ratio_table_bilinear.csv)")
     ap.add_argument("--markdown", action="store_true", help="print the CSV as a markdown table")
     ap.add_argument("--plot", type=Path, help="draw beta against m from ratio_table.csv into this PNG")
     ap.add_argument("--self-test", action="store_true",
@@ -163,7 +179,8 @@ def main() -> int:
         print(f"calibrated strip: K at growth / K_IC = {beta:.3f}  [within 0.05 of 1]  {'pass' if ok else 'FAIL'}")
         return 0 if ok else 1
     csv_path = HERE / ("ratio_spacings.csv" if args.spacings else
-                       "ratio_calibrated.csv" if args.calibrated else "ratio_table.csv")
+                       "ratio_calibrated.csv" if args.calibrated else
+                       "ratio_table_bilinear.csv" if args.bilinear else "ratio_table.csv")
     if args.plot:
         with csv_path.open() as f:
             plot_table(list(csv.DictReader(f)), args.plot)
@@ -172,11 +189,16 @@ def main() -> int:
         with csv_path.open() as f:
             print_markdown(list(csv.DictReader(f)))
         return 0
-    if args.write_table:
-        with csv_path.open() as f:
-            write_table(list(csv.DictReader(f)))
+    if args.write_table:  # both laws' tables
+        rows = []
+        for table in ("ratio_table.csv", "ratio_table_bilinear.csv"):
+            if (HERE / table).exists():
+                with (HERE / table).open() as f:
+                    rows += list(csv.DictReader(f))
+        write_table(rows)
         return 0
-    todo = [c for c in (spacing_study() if args.spacings else calibrated_set() if args.calibrated else combinations())
+    todo = [c for c in (spacing_study() if args.spacings else calibrated_set() if args.calibrated else
+                        bilinear_set() if args.bilinear else combinations())
             if all(o in name(c) for o in args.only)]
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:
         results = list(pool.map(lambda c: measure(c, args.out, args.perifrac), todo))

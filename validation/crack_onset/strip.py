@@ -64,7 +64,8 @@ def geometry(m: float, dx: float, height_horizons: float = 6.0) -> dict:
 
 def strip_case(model: str, dim: int, influence: str, m: float, angle: float, dx: float,
                calibration: str = "none", height_horizons: float = 6.0,
-               g_end: float = G_END, transits: float = TRANSITS, nu: float | None = None) -> tuple[dict, dict]:
+               g_end: float = G_END, transits: float = TRANSITS, nu: float | None = None,
+               law: str = "brittle", softening_ratio: float = 4.0) -> tuple[dict, dict]:
     g = geometry(m, dx, height_horizons)
     nu = poisson(model) if nu is None else nu
     # Far ahead: uniaxial stress in y (sigma_xx = 0, plane strain), so the stress along the
@@ -84,6 +85,8 @@ def strip_case(model: str, dim: int, influence: str, m: float, angle: float, dx:
     gradient[0][0] = -nu / (1 - nu) * e0  # the lateral contraction of sigma_xx = 0
     mat = {"model": model, "density": RHO, "youngs_modulus": E, "poisson_ratio": nu,
            "influence": influence, "fracture_energy": GC, "fracture_calibration": calibration}
+    if law == "bilinear":  # fracture_law: bilinear, the softening branch s_1 / s_0 = softening_ratio
+        mat.update({"fracture_law": "bilinear", "softening_ratio": softening_ratio})
     held = ["y"] + (["z"] if dim == 3 else [])
     case = {"dimension": dim,
             "discretization": {"spacing": dx, "horizon": m},
@@ -112,7 +115,8 @@ def strip_case(model: str, dim: int, influence: str, m: float, angle: float, dx:
         case["precracks"] = [{"rectangle": {"corner": [-1.0, h / 2, -1.0], "edge1": [1.0 + g["l0"], 0, 0],
                                             "edge2": [0, 0, 2.0 + g["slab"]]}}]
     info = dict(g, model=model, dimension=dim, influence=influence, m=m, angle=angle, nu=nu,
-                modulus=mod, t_ramp=t_ramp, velocity=velocity, e0=e0, calibration=calibration)
+                modulus=mod, t_ramp=t_ramp, velocity=velocity, e0=e0, calibration=calibration, law=law,
+                softening_ratio=softening_ratio if law == "bilinear" else 0.0, height_horizons=height_horizons)
     return case, info
 
 
@@ -197,7 +201,8 @@ def evaluate(out: Path, info: dict) -> dict:
     g_frames = np.array(ahead) - np.array(behind)
     t = s["time"]
     advance = s["crack_length"] - info["l0"]
-    result = {k: info[k] for k in ("model", "dimension", "influence", "m", "angle", "dx", "nu", "calibration")}
+    result = {k: info.get(k) for k in ("model", "dimension", "influence", "m", "angle", "dx", "nu", "calibration",
+                                       "law", "softening_ratio", "height_horizons")}
     result.update(points=summary["points"], steps=summary["steps"], wall_seconds=summary["wall_seconds"],
                   status=summary["status"])
     dissipated = s["external_work"] - s["strain_energy"] - s["kinetic_energy"]

@@ -296,6 +296,8 @@ void restore_checkpoint(Simulation<D>& sim, const CheckpointReader& file, Output
                                         "or a run at another rank count)");
   if (sim.bonds().intact.size() != sim.bonds().partner.size())
     file.fail("solid/bonds/intact", "holds another number of bonds than the case has");
+  if (!sim.bonds().peak_stretch.empty() && sim.bonds().peak_stretch.size() != sim.bonds().partner.size())
+    file.fail("solid/bonds/peak_stretch", "holds another number of bonds than the case has");
   if (const FluidSystem<D>* fluid = sim.fluid()) {
     const FluidPoints<D>& fp = fluid->points();
     check_lengths(file, fp, "fluid/points/");

@@ -13,6 +13,10 @@ namespace perifrac {
 
 inline std::string fracture_description(const MaterialLaw& law) {
   if (law.critical_stretch <= 0) return "none (unbreakable)";
+  if (law.softens())
+    return fmt::format("bilinear: softens from {:.6g}, breaks at {:.6g} (the brittle s_c {:.6g}{})",
+                       law.softening_onset, law.critical_stretch, law.critical_stretch_raw,
+                       law.fracture_energy > 0 ? fmt::format(" from G_c {:.6g} J/m^2", law.fracture_energy) : "");
   if (law.fracture_energy <= 0) return fmt::format("{:.6g} (given)", law.critical_stretch);
   if (!law.toughness_calibrated)
     return fmt::format("{:.6g} from G_c {:.6g} J/m^2 (fracture_calibration: none)",
@@ -30,7 +34,9 @@ inline nlohmann::json fracture_json(const std::vector<MaterialLaw>& laws) {
                      {"critical_stretch_raw", law.critical_stretch_raw},
                      {"toughness_ratio", law.toughness_ratio},
                      {"fracture_energy", law.fracture_energy},
-                     {"fracture_calibration", law.toughness_calibrated ? "lattice" : "none"}};
+                     {"fracture_calibration", law.toughness_calibrated ? "lattice" : "none"},
+                     {"fracture_law", law.softens() ? "bilinear" : "brittle"},
+                     {"softening_onset_stretch", law.softening_onset}};
   return all;
 }
 

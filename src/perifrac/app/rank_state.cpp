@@ -2,6 +2,7 @@
 #include "perifrac/app/rank_state.hpp"
 
 #include <cstring>
+#include <type_traits>
 #include <string>
 
 #include "perifrac/comm/communicator.hpp"
@@ -95,6 +96,8 @@ std::vector<T> gather_families(const std::vector<T>& per_bond, const Simulation<
 }
 
 bool is_point_array(const std::string& name) { return name.rfind("solid/points/", 0) == 0; }
+// Arrays with one entry per bond half, in the families' order (flags, peak stretch).
+bool is_bond_array(const std::string& name) { return name.rfind("solid/bonds/", 0) == 0; }
 // Arrays of the owned points alone (empty until the relaxation's first iteration).
 bool is_owned_array(const std::string& name) { return name.rfind("relaxation/", 0) == 0; }
 
@@ -114,14 +117,7 @@ class GatheringVisitor final : public StateVisitor<D> {
     if (file_) file_->array(n, whole);
   }
   void array(const std::string& n, std::vector<std::int32_t>& v) override { pass(n, v); }
-  void array(const std::string& n, std::vector<std::uint8_t>& v) override {
-    if (n == "solid/bonds/intact") {
-      std::vector<std::uint8_t> whole = gather_families(v, sim_);
-      if (file_) file_->array(n, whole);
-      return;
-    }
-    pass(n, v);
-  }
+  void array(const std::string& n, std::vector<std::uint8_t>& v) override { pass(n, v); }
   void array(const std::string& n, std::vector<Vec<D>>& v) override { pass(n, v); }
   void array(const std::string& n, std::vector<Mat<D>>& v) override { pass(n, v); }
   void scalar(const std::string& n, double& value) override {
@@ -135,6 +131,13 @@ class GatheringVisitor final : public StateVisitor<D> {
  private:
   template <typename T>
   void pass(const std::string& name, std::vector<T>& values) {
+    if constexpr (std::is_arithmetic_v<T>) {  // the bonds hold flags and numbers only
+      if (is_bond_array(name)) {
+        std::vector<T> whole = gather_families(values, sim_);
+        if (file_) file_->array(name, whole);
+        return;
+      }
+    }
     if (!is_point_array(name) && !is_owned_array(name))  // Simulation refuses the others
       throw std::logic_error("a distributed checkpoint met the array " + name);
     if (is_owned_array(name) && values.empty()) {  // the same on every rank
@@ -157,19 +160,7 @@ class ScatteringVisitor final : public StateVisitor<D> {
   void array(const std::string& n, std::vector<float>& v) override { pick(n, v); }
   void array(const std::string& n, std::vector<std::int64_t>& v) override { pick(n, v); }
   void array(const std::string& n, std::vector<std::int32_t>& v) override { pick(n, v); }
-  void array(const std::string& n, std::vector<std::uint8_t>& v) override {
-    if (n != "solid/bonds/intact") return pick(n, v);
-    std::vector<std::uint8_t> whole;
-    file_.array(n, whole);
-    const BondFamilies& bonds = sim_.bonds();
-    if (whole.size() != static_cast<std::size_t>(whole_offset_.back()))
-      throw std::runtime_error("the checkpoint's bond flags and offsets differ in number");
-    for (std::size_t k = 0; k < sim_.real_points(); ++k) {
-      const std::int64_t from = whole_offset_[sim_.serial_index(k)];
-      for (std::int64_t b = bonds.offset[k]; b < bonds.offset[k + 1]; ++b)
-        v[b] = whole[from + (b - bonds.offset[k])];
-    }
-  }
+  void array(const std::string& n, std::vector<std::uint8_t>& v) override { pick(n, v); }
   void array(const std::string& n, std::vector<Vec<D>>& v) override { pick(n, v); }
   void array(const std::string& n, std::vector<Mat<D>>& v) override { pick(n, v); }
   void scalar(const std::string& n, double& value) override { file_.scalar(n, value); }
@@ -188,6 +179,18 @@ class ScatteringVisitor final : public StateVisitor<D> {
   void pick(const std::string& name, std::vector<T>& values) {
     std::vector<T> whole;
     file_.array(name, whole);
+    if (is_bond_array(name)) {
+      const BondFamilies& bonds = sim_.bonds();
+      if (whole.size() != static_cast<std::size_t>(whole_offset_.back()))
+        throw std::runtime_error("the checkpoint's " + name + " and bond offsets differ in number");
+      values.resize(bonds.bonds());
+      for (std::size_t k = 0; k < sim_.real_points(); ++k) {
+        const std::int64_t from = whole_offset_[sim_.serial_index(k)];
+        for (std::int64_t b = bonds.offset[k]; b < bonds.offset[k + 1]; ++b)
+          values[b] = whole[from + (b - bonds.offset[k])];
+      }
+      return;
+    }
     if (is_owned_array(name)) {
       if (whole.empty()) {
         values.clear();

@@ -65,6 +65,7 @@ Simulation<D>::Simulation(const CaseSpec& spec, std::size_t memory_limit)
   sync_ = std::make_unique<MirrorSync<D>>(mirrors_);
   bonds_ = build_bonds<D>(points_, laws_, spec_.precracks, lattices.bond_options(spec_.partial_volumes),
                           &precrack_cut_);
+  solid_.prepare_bonds(bonds_);
   solid_.set_mirrors(mirrors_.roots(), mirrors_.reflection_signs());
   for (const auto& [image, root] : mirrors_.roots())
     points_.weighted_volume[image] = points_.weighted_volume[root];

@@ -26,6 +26,8 @@ void Simulation<D>::visit_state(StateVisitor<D>& visitor) {
   // The bonds' partners follow from the case; app/checkpoint.cpp writes them by global id
   // beside the flags, to check that they do.
   entry("solid/bonds/intact", bonds_.intact);
+  // The softening bonds' peak stretch (fracture_law: bilinear; absent otherwise).
+  if (!bonds_.peak_stretch.empty()) entry("solid/bonds/peak_stretch", bonds_.peak_stretch);
   if (fluid_) {
     fluid_->for_each_state(visit_under(visitor, "fluid/"));
     walls_->for_each_state(visit_under(visitor, "walls/"));

@@ -1,6 +1,6 @@
 #pragma once
-// Private to the case reader: a material's `fracture_calibration` (docs/case-file.md,
-// "Fracture").
+// Private to the case reader: a material's `fracture_calibration`, `fracture_law` and
+// `softening_ratio` (docs/case-file.md, "Fracture").
 #include <vector>
 
 #include "perifrac/spec/case_spec.hpp"
@@ -17,5 +17,11 @@ namespace perifrac::case_detail {
 void read_fracture_calibration(const CaseContext& ctx, const MapView& m,
                                const std::vector<Entry>& fracture, const CaseSpec& spec,
                                MaterialSpec& mat);
+
+// Reads `fracture_law` and `softening_ratio` (before the calibration, whose table has rows
+// for each law). Refuses the bilinear law on a correspondence material or without a
+// fracture criterion, and a softening_ratio without the bilinear law.
+void read_fracture_law(const CaseContext& ctx, const MapView& m, const std::vector<Entry>& fracture,
+                       const CaseSpec& spec, MaterialSpec& mat);
 
 }  // namespace perifrac::case_detail

@@ -129,6 +129,7 @@ void read_materials(const CaseContext& ctx, const MapView& root, CaseSpec& spec)
                                                          : FractureSpec::Kind::critical_stretch;
       mat.fracture.value = read_number(ctx, fracture[0], params.field(kind).bounds);
     }
+    read_fracture_law(ctx, m, fracture, spec, mat);
     read_fracture_calibration(ctx, m, fracture, spec, mat);
     spec.materials.emplace(mat.name, std::move(mat));
   }

@@ -87,13 +87,18 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
     if (m.model == SolidModel::correspondence) put(out, "    {}", line(params, "stabilization", m));
     if (const char* key = fracture_key(m.fracture.kind)) {
       put(out, "    {}: {}", key, num(m.fracture.value));
+      if (m.fracture.law == FractureSpec::Law::bilinear) {
+        put(out, "    {}", line(params, "fracture_law", m));
+        put(out, "    {}", line(params, "softening_ratio", m));
+      }
       if (m.fracture.derived_from_energy()) {
         put(out, "    {}", line(params, "fracture_calibration", m));
         // What the criterion comes to (reported, not read back).
         const MaterialLaw law = make_material_law(m, dim, spec.horizon(), spec.thickness,
                                                   spec.horizon_factor, spec.lattice_angle_deg);
-        put(out, "    # derived: critical stretch {} (energy argument {}, lattice ratio {})",
-            num(law.critical_stretch), num(law.critical_stretch_raw), num(law.toughness_ratio));
+        put(out, "    # derived: critical stretch {} (energy argument {}, lattice ratio {}{})",
+            num(law.critical_stretch), num(law.critical_stretch_raw), num(law.toughness_ratio),
+            law.softens() ? fmt::format("; softens from {}", num(law.softening_onset)) : "");
       }
     }
     else

@@ -92,6 +92,20 @@ const Section<MaterialSpec>& material_params() {
            .doc = "with fracture_energy or fracture_toughness: lattice (a crack grows at K_IC) "
                   "or none (the energy argument's s_c)",
            .choices = "lattice|none", .choice_noun = "fracture calibration"},
+          {.key = "fracture_law", .type = T::choice,
+           .access = ChoiceAccess<M>{
+               [](const M& m) { return static_cast<int>(m.fracture.law); },
+               [](M& m, int i) { m.fracture.law = static_cast<FractureSpec::Law>(i); }},
+           .bounds = {},
+           .doc = "lps, pmb: brittle (a bond breaks at s_c, the paper's) or bilinear (it softens "
+                  "from s_0 = s_c / sqrt(r) to s_1 = s_c sqrt(r), the same work; r = "
+                  "softening_ratio)",
+           .choices = "brittle|bilinear", .choice_noun = "fracture law"},
+          {.key = "softening_ratio", .type = T::number,
+           .access = NumberAccess<M>{[](const M& m) { return m.fracture.softening_ratio; },
+                                     [](M& m, double r) { m.fracture.softening_ratio = r; }},
+           .bounds = {B::at_least_one, "", "> 1"},
+           .doc = "fracture_law bilinear: s_1 / s_0, the length of the softening branch"},
           {.key = "stabilization", .type = T::number, .access = &M::stabilization,
            .bounds = {B::non_negative},
            .doc = "correspondence only: zero-energy-mode control G_s (0: off)"},

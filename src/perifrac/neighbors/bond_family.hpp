@@ -15,12 +15,16 @@ struct BondFamilies {
   std::vector<Index> partner;
   std::vector<float> weight;  // omega(|xi|) * beta (partial-volume share); V_j is applied in the loop
   std::vector<std::uint8_t> intact;  // 1 intact, 0 broken (irreversible)
+  // The peak stretch each bond has reached: only where a material softens
+  // (fracture_law: bilinear), else empty.
+  std::vector<float> peak_stretch;
 
   std::size_t points() const { return offset.empty() ? 0 : offset.size() - 1; }
   std::size_t bonds() const { return partner.size(); }
   std::size_t bytes() const {
     return offset.capacity() * sizeof(std::int64_t) + partner.capacity() * sizeof(Index) +
-           weight.capacity() * sizeof(float) + intact.capacity();
+           weight.capacity() * sizeof(float) + intact.capacity() +
+           peak_stretch.capacity() * sizeof(float);
   }
 };
 

@@ -86,6 +86,12 @@ MaterialLaw make_material_law(const MaterialSpec& spec, int dimension, double ho
     law.toughness_calibrated = true;
     law.critical_stretch = law.critical_stretch_raw / beta.ratio;
   }
+  if (spec.fracture.law == FractureSpec::Law::bilinear && law.critical_stretch > 0) {
+    // The work of a bond along 0 -> s_0 -> s_1 is (c/2) s_0 s_1, the brittle bond's (c/2) s_c^2.
+    const double root = std::sqrt(spec.fracture.softening_ratio);
+    law.softening_onset = law.critical_stretch / root;
+    law.critical_stretch *= root;
+  }
   return law;
 }
 

@@ -36,6 +36,10 @@ struct MaterialLaw {
   double critical_stretch_raw = 0;
   double toughness_ratio = 1;
   bool toughness_calibrated = false;
+  // fracture_law: bilinear: the stretch s_0 where a bond starts to soften (0: brittle).
+  // critical_stretch is then s_1, where it breaks; s_0 s_1 = the brittle s_c squared.
+  double softening_onset = 0;
+  bool softens() const { return softening_onset > 0 && critical_stretch > 0; }
   // Correspondence: the classical stress law and the coefficient G_s of the
   // zero-energy-mode control (docs/models.md, "Correspondence").
   StressLaw stress_law;

@@ -20,6 +20,7 @@ long SolidForces<D>::state_pass(PointStore<D>& points, BondFamilies& bonds, bool
   const std::uint8_t* flags = points.flags.data();
   long broken = 0;
   any_correspondence_ = has_correspondence();
+  prepare_bonds(bonds);
 
   // Bond breaking and the dilatation sum (correspondence: its own pass below).
 #pragma omp parallel for schedule(static) reduction(+ : broken)
@@ -38,6 +39,7 @@ long SolidForces<D>::state_pass(PointStore<D>& points, BondFamilies& bonds, bool
     }
     const MaterialLaw& law = laws_[points.material[i]];
     const double s_c = allow_breaking ? law.critical_stretch : 0.0;
+    const bool softening = law.softens();
     double theta_sum = 0;
     long broken_here = 0;
     for (std::int64_t k = begin; k < end; ++k) {
@@ -50,7 +52,14 @@ long SolidForces<D>::state_pass(PointStore<D>& points, BondFamilies& bonds, bool
         ++broken_here;
         continue;
       }
-      theta_sum += bonds.weight[k] * r0 * e * V[j];
+      double g = 1;
+      if (softening) {
+        float& peak = bonds.peak_stretch[k];
+        const double stretch = e / r0;
+        if (s_c > 0 && stretch > peak && !((flags[i] | flags[j]) & kNoFail)) peak = static_cast<float>(stretch);
+        g = softening_factor(peak, law.softening_onset, law.critical_stretch);
+      }
+      theta_sum += g * bonds.weight[k] * r0 * e * V[j];
     }
     if (broken_here) damage_dirty_[i] = 1;
     broken += broken_here;
@@ -94,7 +103,9 @@ void SolidForces<D>::force_pass(PointStore<D>& points, const BondFamilies& bonds
     Vec<D> f = Vec<D>::Zero();
     const std::int64_t begin = bonds.offset[i], end = bonds.offset[i + 1];
     if (begin != end) {
-      const bool pmb = laws_[points.material[i]].model == SolidModel::pmb;
+      const MaterialLaw& law = laws_[points.material[i]];
+      const bool pmb = law.model == SolidModel::pmb;
+      const bool softening = law.softens();
       const double a_i = coeff_a_[i], b_i = coeff_b_[i];
       for (std::int64_t k = begin; k < end; ++k) {
         if (!bonds.intact[k]) continue;
@@ -103,7 +114,9 @@ void SolidForces<D>::force_pass(PointStore<D>& points, const BondFamilies& bonds
         const double r = Y.norm();
         const double r0 = (X[j] - X[i]).norm();
         const double e = r - r0;
-        const double w = bonds.weight[k];
+        const double w = softening ? bonds.weight[k] * softening_factor(bonds.peak_stretch[k], law.softening_onset,
+                                                                        law.critical_stretch)
+                                   : bonds.weight[k];
         const double t = pmb ? pmb::bond_force(w, r0, e, b_i)
                              : lps::bond_force(w, r0, e, a_i, coeff_a_[j], b_i, coeff_b_[j]);
         f += (t * V[j] / r) * Y;
@@ -162,13 +175,17 @@ void SolidForces<D>::energy_density(const PointStore<D>& points, const BondFamil
     if (law.model == SolidModel::correspondence) continue;  // below
     const double m = points.weighted_volume[i];
     const double theta = points.dilatation[i];
+    const bool softening = law.softens();
     double sum = 0;
     for (std::int64_t k = begin; k < end; ++k) {
       if (!bonds.intact[k]) continue;
       const Index j = bonds.partner[k];
       const double r0 = (X[j] - X[i]).norm();
       const double e = (y[j] - y[i]).norm() - r0;
-      const double w = bonds.weight[k];
+      // A softened bond stores the energy of its secant stiffness.
+      const double w = softening ? bonds.weight[k] * softening_factor(bonds.peak_stretch[k], law.softening_onset,
+                                                                      law.critical_stretch)
+                                 : bonds.weight[k];
       if (law.model == SolidModel::pmb)
         sum += pmb::bond_energy(law, w, r0, e) * points.volume[j];
       else

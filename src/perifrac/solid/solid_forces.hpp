@@ -71,6 +71,20 @@ class SolidForces {
     return false;
   }
 
+  bool has_softening() const {
+    for (const MaterialLaw& law : laws_)
+      if (law.softens()) return true;
+    return false;
+  }
+  // Sizes bonds.peak_stretch (zeros) when a material softens and it does not fit the bonds;
+  // empties it otherwise. The state pass calls it; the set-up too, before a restart reads it.
+  void prepare_bonds(BondFamilies& bonds) const {
+    if (!has_softening())
+      bonds.peak_stretch.clear();
+    else if (bonds.peak_stretch.size() != bonds.bonds())
+      bonds.peak_stretch.assign(bonds.bonds(), 0.0f);
+  }
+
   // Strain energy density of each point [J/m^3] at the current configuration
   // (uses the dilatation of the last compute()).
   void energy_density(const PointStore<D>& points, const BondFamilies& bonds,

@@ -54,14 +54,18 @@ ToughnessQuery toughness_query(const MaterialSpec& spec, int dimension, double h
   q.influence_alpha = spec.influence.alpha;
   q.horizon_factor = horizon_factor;
   q.lattice_angle_deg = dimension == 2 ? lattice_angle_deg : 0.0;
+  q.law = spec.fracture.law;
+  q.softening_ratio = spec.fracture.law == FractureSpec::Law::bilinear ? spec.fracture.softening_ratio : 0.0;
   return q;
 }
 
 ToughnessRatio lattice_toughness_ratio(const ToughnessQuery& q) {
   ToughnessRatio result;
+  const bool bilinear = q.law == FractureSpec::Law::bilinear;
   const std::string combination =
-      fmt::format("model {}, {}D, influence {}", model_name(q.model), q.dimension,
-                  influence_name(q.influence));
+      fmt::format("{}model {}, {}D, influence {}",
+                  bilinear ? fmt::format("fracture_law bilinear (softening_ratio {:g}), ", q.softening_ratio) : "",
+                  model_name(q.model), q.dimension, influence_name(q.influence));
   if (q.influence == InfluenceKind::gaussian &&
       std::abs(q.influence_alpha - kMeasuredGaussianAlpha) > kTolerance) {
     result.error = fmt::format(
@@ -71,11 +75,19 @@ ToughnessRatio lattice_toughness_ratio(const ToughnessQuery& q) {
   }
   // beta(m) for each measured lattice angle of this model, dimension and influence.
   std::map<double, std::map<double, double>> by_angle;
-  for (const ToughnessTableRow& row : toughness_table())
-    if (row.model == q.model && row.dimension == q.dimension && row.influence == q.influence)
+  std::map<double, double> ratios_measured;  // bilinear: the softening ratios of this law's rows
+  for (const ToughnessTableRow& row : toughness_table()) {
+    if (row.law != q.law || row.model != q.model || row.dimension != q.dimension || row.influence != q.influence)
+      continue;
+    ratios_measured[row.softening_ratio] = 0;
+    if (!bilinear || std::abs(row.softening_ratio - q.softening_ratio) <= kTolerance * q.softening_ratio)
       by_angle[q.dimension == 2 ? row.lattice_angle_deg : 0.0][row.horizon_factor] = row.ratio;
+  }
   if (by_angle.empty()) {
-    result.error = fmt::format("no lattice calibration measured for {}", combination);
+    result.error = ratios_measured.empty()
+                       ? fmt::format("no lattice calibration measured for {}", combination)
+                       : fmt::format("no lattice calibration measured for {} (measured softening_ratio: {})",
+                                     combination, range_text(ratios_measured));
     return result;
   }
   std::map<double, double> at_angle;

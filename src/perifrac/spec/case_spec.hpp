@@ -56,6 +56,12 @@ struct FractureSpec {
   // the energy argument gives it (the paper's criterion). No effect on a given s_c.
   enum class Calibration { lattice, none };
   Calibration calibration = Calibration::lattice;
+  // How a bond fails once stretched past its strength: at once (brittle, the paper's
+  // Eq. 11) or along a bilinear softening branch from s_0 to s_1 = softening_ratio s_0 whose
+  // work equals the brittle bond's (s_0 s_1 = s_c^2), so G_c is unchanged (docs/models.md).
+  enum class Law { brittle, bilinear };
+  Law law = Law::brittle;
+  double softening_ratio = 4;  // s_1 / s_0 of the bilinear law (the calibration's measured one)
   bool derived_from_energy() const { return kind == Kind::energy || kind == Kind::toughness; }
 };
 

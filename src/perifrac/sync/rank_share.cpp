@@ -72,6 +72,7 @@ void keep_share(BondFamilies& bonds, const RankShare& share) {
       local.partner.push_back(share.local_of_whole[bonds.partner[b]]);  // always on this rank
       local.weight.push_back(bonds.weight[b]);
       local.intact.push_back(bonds.intact[b]);
+      if (!bonds.peak_stretch.empty()) local.peak_stretch.push_back(bonds.peak_stretch[b]);
     }
     local.offset[k + 1] = static_cast<std::int64_t>(local.partner.size());
   }
