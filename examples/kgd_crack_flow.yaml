@@ -21,6 +21,7 @@ materials:
     poisson_ratio: 0.37
     fracture_toughness: 1.88e6
     fracture_calibration: lattice   # s_c such that a crack grows at K_IC on this lattice
+    fracture_law: bilinear          # softening bonds: the crack grows a row at a time (validation/kgd)
 bodies:
   - name: block
     material: pmma

@@ -40,12 +40,11 @@ A0 = 0.01                                         # precrack half-length [m]
 
 
 def case(dx: float, w: float, calibration: str, viscosity: float, rate: float, end: float,
-         law: str = "brittle", softening_ratio: float = 8.0) -> dict:
+         law: str = "brittle", softening_ratio: float = 4.0) -> dict:
     material = {"model": "lps", "density": RHO, "youngs_modulus": E, "poisson_ratio": NU,
                 "fracture_toughness": K_IC, "fracture_calibration": calibration}
     if law == "bilinear":
-        material.update({"fracture_calibration": "none", "fracture_law": "bilinear",
-                         "softening_ratio": softening_ratio})
+        material.update({"fracture_law": "bilinear", "softening_ratio": softening_ratio})
     return {"dimension": 2, "thickness": 1,
             "discretization": {"spacing": dx, "horizon": 3},
             "materials": {"pmma": material},
@@ -64,7 +63,7 @@ def main() -> int:
     ap.add_argument("--calibration", default="lattice")
     ap.add_argument("--viscosity", type=float, default=0.0)
     ap.add_argument("--law", default="brittle", choices=["brittle", "bilinear"])
-    ap.add_argument("--softening-ratio", type=float, default=8.0)
+    ap.add_argument("--softening-ratio", type=float, default=4.0)
     ap.add_argument("--out", type=Path, default=Path("out/validation/griffith"))
     ap.add_argument("--perifrac", type=Path, default=REPO / "build" / "perifrac")
     ap.add_argument("--threads", type=int, default=1)
@@ -104,7 +103,7 @@ def main() -> int:
     p_ref = (2 * e_prime * g_c ** 2 / (math.pi * v[win])) ** (1 / 3)
     a_ref = (e_prime * v[win] ** 2 / (4 * math.pi * g_c)) ** (1 / 3)
     k_over = p[win] * np.sqrt(math.pi * a[win]) * np.sqrt(1 / np.cos(math.pi * a[win] / (2 * w))) / K_IC
-    calibration = "none" if args.law == "bilinear" else args.calibration
+    calibration = args.calibration
     m = {"dx": dx, "half_width": w, "calibration": calibration, "law": args.law,
          "softening_ratio": args.softening_ratio if args.law == "bilinear" else None,
          "viscosity": args.viscosity,

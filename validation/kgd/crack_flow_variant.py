@@ -1,7 +1,7 @@
 """The KGD check's crack-flow run (issue 17, part 1): the paper's specimen and confinement
 with the fluid carried in the crack by the lubrication model (coupling.crack_flow:
 lubrication, docs/coupling.md "Crack flow") and the calibrated fracture criterion
-(fracture_calibration: lattice, docs/fracture-calibration.md), instead of fluid points pushed
+(fracture_calibration: lattice, docs/fracture-calibration.md) of softening bonds, instead of fluid points pushed
 down a tube into a 4 mm notch.
 
 What changes from case.yaml (the paper's method, kept and reported beside it):
@@ -12,7 +12,9 @@ What changes from case.yaml (the paper's method, kept and reported beside it):
     cell at the top of the notch at the paper's rate, crack_injection_rate = 0.2 m/s x 4 mm
     x thickness = 8e-4 m^3/s (one wing; the check's consistent reading q = 2 x that);
     K_m = K' / (E'^3 mu' q)^(1/4) = 7.9 (toughness-dominated: K_m > 4);
-  - fracture_calibration: lattice (the paper's criterion: none).
+  - fracture_calibration: lattice (the paper's criterion: none) and fracture_law: bilinear
+    (softening bonds, beyond the paper: the crack grows a row at a time instead of in bursts
+    that the water then refills slowly; check --law brittle runs the brittle bonds instead).
 Length: the crack cells' reach from the inlet (crack_reach: the deepest broken or cut
 nearest-neighbour bond), not a damage threshold; pressure: the inlet cell's.
 """
@@ -28,8 +30,8 @@ DEPTH, NOTCH, CENTRE, TOP = 0.15, 0.01, 0.1, 0.15
 WATER = {"name": "water", "rho0": 1000, "sound_speed": 1500, "viscosity": 1e-3}
 
 
-def crack_flow_variant(case: dict) -> dict:
-    """The crack-flow case from the paper's case (after with_spacing)."""
+def crack_flow_variant(case: dict, law: str = "bilinear") -> dict:
+    """The crack-flow case from the paper's case (after with_spacing), with bonds of `law`."""
     c = copy.deepcopy(case)
     specimen = next(b for b in c["bodies"] if b["name"] == "specimen")
     specimen["region"] = {"box": {"min": [0, 0], "max": [0.2, DEPTH]}}
@@ -37,6 +39,8 @@ def crack_flow_variant(case: dict) -> dict:
     c["precracks"] = [{"segment": [[CENTRE, TOP - NOTCH], [CENTRE, TOP + 0.05]]}]
     for mat in c["materials"].values():
         mat["fracture_calibration"] = "lattice"
+        if law == "bilinear":
+            mat["fracture_law"] = "bilinear"
     fluid = c["fluids"][0]
     notch_width = fluid["region"]["box"]["max"][0] - fluid["region"]["box"]["min"][0]
     speed = abs(float(fluid["inflow"]["velocity"][1]))
