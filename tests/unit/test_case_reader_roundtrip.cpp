@@ -21,7 +21,7 @@ discretization: {spacing: 0.01, horizon: 3.5, lattice_angle: 30, lattice_origin:
                  partial_volumes: false}
 materials:
   rock: {density: 2500, youngs_modulus: 10e9, poisson_ratio: 0.2, influence_alpha: 0.3,
-         critical_stretch: 0.002}
+         critical_stretch: 0.002, fracture_law: bilinear, softening_ratio: 5}
   soft: {model: correspondence, density: 1000, bulk_modulus: 1e6, shear_modulus: 5e5,
          stabilization: 0.3, influence: constant, fracture_energy: 10, fracture_calibration: none}
   steel: {model: pmb, density: 7850, shear_modulus: 80e9, influence: inverse_distance}
