@@ -13,10 +13,13 @@ namespace perifrac {
 
 inline std::string fracture_description(const MaterialLaw& law) {
   if (law.critical_stretch <= 0) return "none (unbreakable)";
-  if (law.softens())
-    return fmt::format("bilinear: softens from {:.6g}, breaks at {:.6g} (the brittle s_c {:.6g}{})",
-                       law.softening_onset, law.critical_stretch, law.critical_stretch_raw,
-                       law.fracture_energy > 0 ? fmt::format(" from G_c {:.6g} J/m^2", law.fracture_energy) : "");
+  if (law.softens())  // s_0 s_1 = s_c^2, s_c the brittle criterion's (calibrated where it is)
+    return fmt::format("bilinear: softens from {:.6g}, breaks at {:.6g} (s_c {:.6g}{}{})", law.softening_onset,
+                       law.critical_stretch, law.critical_stretch_raw / law.toughness_ratio,
+                       law.fracture_energy > 0 ? fmt::format(" from G_c {:.6g} J/m^2", law.fracture_energy) : "",
+                       law.toughness_calibrated
+                           ? fmt::format(" / lattice ratio {:.4g} (fracture_calibration: lattice)", law.toughness_ratio)
+                           : "");
   if (law.fracture_energy <= 0) return fmt::format("{:.6g} (given)", law.critical_stretch);
   if (!law.toughness_calibrated)
     return fmt::format("{:.6g} from G_c {:.6g} J/m^2 (fracture_calibration: none)",

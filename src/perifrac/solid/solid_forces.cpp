@@ -8,6 +8,14 @@
 
 namespace perifrac {
 
+namespace {
+// A softening bond's weight (fracture_law: bilinear): omega beta times the factor of its peak
+// stretch. The loops call it only where law.softens(), which they test once per point.
+inline double softened_weight(const MaterialLaw& law, const BondFamilies& bonds, std::int64_t k) {
+  return bonds.weight[k] * softening_factor(bonds.peak_stretch[k], law.softening_onset, law.critical_stretch);
+}
+}  // namespace
+
 template <int D>
 long SolidForces<D>::state_pass(PointStore<D>& points, BondFamilies& bonds, bool allow_breaking) {
   const long n = static_cast<long>(points.size());
@@ -52,14 +60,14 @@ long SolidForces<D>::state_pass(PointStore<D>& points, BondFamilies& bonds, bool
         ++broken_here;
         continue;
       }
-      double g = 1;
+      double w = bonds.weight[k];
       if (softening) {
         float& peak = bonds.peak_stretch[k];
         const double stretch = e / r0;
         if (s_c > 0 && stretch > peak && !((flags[i] | flags[j]) & kNoFail)) peak = static_cast<float>(stretch);
-        g = softening_factor(peak, law.softening_onset, law.critical_stretch);
+        w = softened_weight(law, bonds, k);
       }
-      theta_sum += g * bonds.weight[k] * r0 * e * V[j];
+      theta_sum += w * r0 * e * V[j];
     }
     if (broken_here) damage_dirty_[i] = 1;
     broken += broken_here;
@@ -114,9 +122,7 @@ void SolidForces<D>::force_pass(PointStore<D>& points, const BondFamilies& bonds
         const double r = Y.norm();
         const double r0 = (X[j] - X[i]).norm();
         const double e = r - r0;
-        const double w = softening ? bonds.weight[k] * softening_factor(bonds.peak_stretch[k], law.softening_onset,
-                                                                        law.critical_stretch)
-                                   : bonds.weight[k];
+        const double w = softening ? softened_weight(law, bonds, k) : bonds.weight[k];
         const double t = pmb ? pmb::bond_force(w, r0, e, b_i)
                              : lps::bond_force(w, r0, e, a_i, coeff_a_[j], b_i, coeff_b_[j]);
         f += (t * V[j] / r) * Y;
@@ -183,9 +189,7 @@ void SolidForces<D>::energy_density(const PointStore<D>& points, const BondFamil
       const double r0 = (X[j] - X[i]).norm();
       const double e = (y[j] - y[i]).norm() - r0;
       // A softened bond stores the energy of its secant stiffness.
-      const double w = softening ? bonds.weight[k] * softening_factor(bonds.peak_stretch[k], law.softening_onset,
-                                                                      law.critical_stretch)
-                                 : bonds.weight[k];
+      const double w = softening ? softened_weight(law, bonds, k) : bonds.weight[k];
       if (law.model == SolidModel::pmb)
         sum += pmb::bond_energy(law, w, r0, e) * points.volume[j];
       else
