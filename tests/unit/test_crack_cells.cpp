@@ -120,5 +120,39 @@ TEST(CrackCells, NetworkFillsToAUniformPressure) {
   EXPECT_NEAR(stored, expected, 1e-9 * expected);  // every cell but the mouth, spacing wide each
 }
 
+// With a symmetry plane the bond lists also cover the mirror images (more entries than owned
+// points); the precrack's cut bonds between owned points must still become cells: a crack
+// along y = 0 across the half plate x >= 0, from the plane x = 0 to the free edge.
+TEST(CrackCells, CutBondsBecomeCellsBesideASymmetryPlane) {
+  const CaseSpec spec = read_case_text(
+      fmt::format(R"(dimension: 2
+thickness: {}
+discretization: {{spacing: 0.05}}
+materials: {{m: {{density: 1, youngs_modulus: 1, poisson_ratio: 0.25}}}}
+bodies: [{{name: plate, material: m, region: {{box: {{min: [0, -0.5], max: [0.5, 0.5]}}}}}}]
+precracks: [{{segment: [[-0.2, 0], [0.7, 0]]}}]
+symmetry_planes: [{{axis: x, position: 0}}]
+time: {{steps: 0}}
+)",
+                  kThickness),
+      "half_plate.yaml");
+  Simulation<2> sim(spec);
+  ASSERT_GT(sim.precrack_cut().offset.size(), sim.points().owned + 1);  // the images have lists too
+  const double w = 1e-5;
+  open(sim, w, Vec<2>(0, 1));
+  CrackCells<2> crack;
+  crack.build(sim.points(), sim.bonds(), sim.precrack_cut(), spec.spacing);
+  ASSERT_EQ(crack.cells.size(), 10u);  // the columns x = 0.025 ... 0.475
+  double area = 0;
+  for (const auto& cell : crack.cells) {
+    area += cell.area;
+    // Beyond a horizon from the plane (open() moved the owned points, not their images).
+    if (cell.midpoint[0] > spec.horizon() + spec.spacing && cell.midpoint[0] < 0.5 - spec.horizon() - spec.spacing) {
+      EXPECT_NEAR(cell.opening, w, 1e-12) << cell.midpoint.transpose();
+    }
+  }
+  EXPECT_NEAR(area, 0.5 * kThickness, 1e-12 * kThickness);
+}
+
 }  // namespace
 }  // namespace perifrac
