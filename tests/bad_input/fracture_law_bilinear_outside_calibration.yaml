@@ -9,6 +9,7 @@ materials:
     poisson_ratio: 0.2
     fracture_energy: 22.9
     fracture_law: bilinear
+    influence: constant   # 3D softening bonds are measured for the Gaussian influence only
 bodies:
   - name: plate
     material: rock

@@ -115,9 +115,14 @@ TEST(ToughnessCalibration, EachLawHasItsOwnRowsAndTheBilinearItsRatio) {
   bilinear.softening_ratio = 6;
   const ToughnessRatio other = lattice_toughness_ratio(bilinear);
   EXPECT_NE(other.error.find("measured softening_ratio: 4"), std::string::npos) << other.error;
+  // 3D: measured for LPS with the Gaussian influence at m = 3 only.
   ToughnessQuery bilinear_3d = bilinear;
   bilinear_3d.dimension = 3;
   bilinear_3d.softening_ratio = 4;
+  const ToughnessRatio in_3d = lattice_toughness_ratio(bilinear_3d);
+  ASSERT_TRUE(in_3d.error.empty()) << in_3d.error;
+  EXPECT_NE(in_3d.ratio, lattice_toughness_ratio(bilinear).ratio);
+  bilinear_3d.influence = InfluenceKind::constant;
   EXPECT_FALSE(lattice_toughness_ratio(bilinear_3d).error.empty());
 }
 

@@ -64,11 +64,14 @@ def spacing_study():
 def bilinear_set():
     # fracture_law: bilinear at softening_ratio 4 (lps and pmb; correspondence has no softening).
     # Its cohesive zone is several horizons long, so the strip is twice as tall (12 horizons:
-    # at 6, the zone spans the strip and the front jumps); 2D at m = 3 and 4 (a 12-horizon
-    # strip at m = 6 or in 3D costs 10-20 minutes a run).
+    # at 6, the zone spans the strip and the front jumps); 2D at m = 3 and 4, 3D at m = 3
+    # for LPS with the default (Gaussian) influence only (a 12-horizon strip at m = 6 or in
+    # 3D costs 10-20 minutes a run).
     for model, influence, m, angle in itertools.product(("lps", "pmb"), INFLUENCES, (3, 4), (0.0, 45.0)):
         yield {"model": model, "dim": 2, "influence": influence, "m": m, "angle": angle, "dx": 1e-3,
                "law": "bilinear", "softening_ratio": 4.0, "height_horizons": 12.0}
+    yield {"model": "lps", "dim": 3, "influence": "gaussian", "m": 3, "angle": 0.0, "dx": 1e-3,
+           "law": "bilinear", "softening_ratio": 4.0, "height_horizons": 12.0}
 
 
 def calibrated_set():

@@ -99,6 +99,7 @@ const std::vector<ToughnessTableRow>& toughness_table() {
       {M::pmb, 2, I::inverse_distance, 3, 45, 1.0705, L::bilinear, 4},
       {M::pmb, 2, I::inverse_distance, 4, 0, 1.0468, L::bilinear, 4},
       {M::pmb, 2, I::inverse_distance, 4, 45, 1.0392, L::bilinear, 4},
+      {M::lps, 3, I::gaussian, 3, 0, 1.0821, L::bilinear, 4},
   };
   return rows;
 }
