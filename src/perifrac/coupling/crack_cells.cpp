@@ -15,8 +15,7 @@ void CrackCells<D>::build(const PointStore<D>& points, const BondFamilies& bonds
   const CrackOpening<D> crack = measure_crack_opening(points, bonds, precrack_cut);
   const std::vector<Mat<D>>& F = crack.gradient;
   const double nearest = 1.01 * spacing;
-  // The cut family covers every point built (with mirror images: more than the owned).
-  const bool has_cut = precrack_cut.offset.size() >= points.owned + 1;
+  const bool has_cut = has_precrack_lists(precrack_cut, points.owned);
   auto consider = [&](Index i, Index j) {
     if (j <= i || static_cast<std::size_t>(j) >= points.owned) return;
     const Vec<D> xi = points.reference[j] - points.reference[i];

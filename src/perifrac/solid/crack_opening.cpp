@@ -46,8 +46,7 @@ CrackOpening<D> measure_crack_opening(const PointStore<D>& points, const BondFam
   out.opening.assign(points.size(), 0.0);
   out.normal.assign(points.size(), Vec<D>::Zero());
   out.face.assign(points.size(), 0);
-  // The cut family covers every point built (with mirror images: more than the owned).
-  const bool has_cut = precrack_cut.offset.size() >= points.owned + 1;
+  const bool has_cut = has_precrack_lists(precrack_cut, points.owned);
   // F is needed only at the face points and their partners across: mark them first (a
   // serial scan; the gradients, the costly part, then cost in proportion to the crack).
   std::vector<std::uint8_t> needed(points.size(), 0);

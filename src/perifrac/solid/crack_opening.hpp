@@ -28,6 +28,12 @@ struct CrackOpening {
   std::vector<Mat<D>> gradient;
 };
 
+// Whether `precrack_cut` holds lists for the owned points (empty when no precrack cut a bond;
+// with mirror images or ghosts it covers more points than the owned).
+inline bool has_precrack_lists(const BondFamilies& precrack_cut, std::size_t owned) {
+  return precrack_cut.offset.size() >= owned + 1;
+}
+
 // Over the owned points; ghosts (mirror images) carry no bonds and read 0. The broken
 // bonds are those of `bonds` and every bond of `precrack_cut` (build_bonds' shares cut by
 // the precracks, which the families do not hold).
