@@ -147,6 +147,14 @@ void Simulation<D>::build_fluid() {
       points_, lattice_plan_.bodies, body_regions, fluid_frame, spec_.thickness,
       spec_.coupling.wall_sampling == CouplingSpec::WallSampling::fluid_lattice));
   held_ = std::make_unique<HeldFluidFollower<D>>(*fluid_);
+  // A fluid that is all held moves with the solid it loads, so its pairs (with itself and
+  // with the walls) are those of the start: lattice pairs lie exactly on the horizon, and
+  // a list filtered anew dropped and took them back as the points moved by a fraction of a
+  // millimetre, a jumping force that stalled the static solver (docs/coupling.md).
+  if (fluid_->all_held()) {
+    fluid_->fix_pairs();
+    walls_->fix_pairs();
+  }
   for (const BodySpec& body : spec_.bodies)
     if (body.rigid && body.region) rigid_regions_.push_back(body.region);  // a point file has none
 }

@@ -42,6 +42,8 @@ class WallCoupling {
     walls_.invalidate();
   }
   const WallSamples<D>& walls() const { return samples_; }
+  // The wall families keep the pairs of their first build (WallVerletList::fix_pairs).
+  void fix_pairs() { walls_.fix_pairs(); }
 
   // --- Phases, in the order the step plan calls them ---
   // Wall families at the current configuration (a Verlet list filtered anew), their

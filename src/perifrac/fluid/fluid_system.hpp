@@ -61,6 +61,16 @@ class FluidSystem {
 
   // --- Phases of the force evaluation, in the order the step plan calls them ---
   void update_families() { list_.update(points_.position); }
+  // Every point held (hold_pressure) and no inflow: the fluid is a reservoir that follows
+  // the solid (coupling/held_fluid.hpp), whose pairs may be fixed (fix_pairs).
+  bool all_held() const {
+    if (points_.size() == 0 || !inflow_.empty()) return false;
+    for (const std::uint8_t flags : points_.flags)
+      if (!(flags & kFluidHeld)) return false;
+    return true;
+  }
+  // The families keep the pairs of their first build (FluidVerletList::fix_pairs).
+  void fix_pairs() { list_.fix_pairs(); }
   void pressure() { compute_pressure(points_, material_); }
   bool reinitialise_density_now(long step) const {
     return material_.reinit_interval > 0 && step > 0 && step % material_.reinit_interval == 0;

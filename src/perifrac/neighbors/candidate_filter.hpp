@@ -141,4 +141,26 @@ void filter_candidates(const std::vector<Vec<D>>& query, const std::vector<Vec<D
   }
 }
 
+// Fixed pairs: the weights exp(-|Y|^2 inv_width2) of the bonds already in `family`, at the
+// current positions (same |Y|^2 as the filter's, so omega_ij == omega_ji stays exact). No
+// bond is added or dropped, whatever the distance: the lists' fixed-pair mode.
+template <int D>
+void reweigh_family(const std::vector<Vec<D>>& query, const std::vector<Vec<D>>& target,
+                    const FluidFamily& family, double inv_width2, std::vector<double>& weight) {
+  const long n = static_cast<long>(family.points());
+  static_assert(sizeof(Vec<D>) == D * sizeof(double));
+  const double* yt = reinterpret_cast<const double*>(target.data());
+  const std::int64_t* offset = family.offset.data();
+  const Index* partner = family.partner.data();
+  weight.resize(family.partner.size());
+  double* omega = weight.data();
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    const Vec<D> yi = query[i];
+#pragma omp simd
+    for (std::int64_t k = offset[i]; k < offset[i + 1]; ++k)
+      omega[k] = exp_nonpositive(-candidate_distance2<D>(yt, yi, partner[k]) * inv_width2);
+  }
+}
+
 }  // namespace perifrac

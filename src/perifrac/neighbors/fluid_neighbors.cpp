@@ -46,6 +46,10 @@ void FluidVerletList<D>::filter(const std::vector<Vec<D>>& positions) {
 
 template <int D>
 const FluidFamily& FluidVerletList<D>::update(const std::vector<Vec<D>>& positions) {
+  if (fixed_pairs_ && valid_ && positions.size() == built_at_.size()) {
+    reweigh_family<D>(positions, positions, family_, inv_width2_, weights_);
+    return family_;
+  }
   if (needs_rebuild(positions)) rebuild(positions);
   filter(positions);
   return family_;
@@ -58,6 +62,11 @@ void FluidVerletList<D>::restored(const std::vector<Vec<D>>& positions) {
   const long builds = builds_;
   rebuild(at);
   builds_ = builds;
+  if (fixed_pairs_) {  // the family of the last rebuild, weighed where the points are now
+    filter(at);
+    reweigh_family<D>(positions, positions, family_, inv_width2_, weights_);
+    return;
+  }
   filter(positions);
 }
 

@@ -51,6 +51,12 @@ class FluidVerletList {
   void rebuild(const std::vector<Vec<D>>& positions);
   // Forces a rebuild at the next update() (after points were reordered, added or removed).
   void invalidate() { valid_ = false; }
+  // Fixed pairs (for points that follow a solid, coupling/held_fluid.hpp): the family is
+  // the filter at the positions of the last rebuild, and later updates only re-weigh it
+  // at the current positions (no Verlet rebuild unless invalidated or the count changes).
+  // Why: pairs of a lattice lie exactly on the horizon, and a list filtered anew drops and
+  // takes them back as the points move by round-off-sized amounts, a force that jumps.
+  void fix_pairs() { fixed_pairs_ = true; }
 
   const FluidFamily& family() const { return family_; }
   const FluidFamily& candidates() const { return candidates_; }
@@ -80,6 +86,7 @@ class FluidVerletList {
   double skin_;
   double inv_width2_;
   bool valid_ = false;
+  bool fixed_pairs_ = false;
   long builds_ = 0;
   std::vector<Vec<D>> built_at_;  // positions at the last rebuild
   FluidFamily candidates_;

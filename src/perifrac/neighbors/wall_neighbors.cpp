@@ -16,12 +16,17 @@ WallVerletList<D>::WallVerletList(double horizon, double skin, double inv_width2
 }
 
 template <int D>
+bool WallVerletList<D>::stale(const std::vector<Vec<D>>& fluid, const std::vector<Vec<D>>& solid,
+                              std::size_t solid_count) const {
+  return !valid_ || solid_count != solid_count_ || fluid.size() != fluid_at_.size() ||
+         solid.size() < solid_count || solid.size() - solid_count != image_count_;
+}
+
+template <int D>
 bool WallVerletList<D>::needs_rebuild(const std::vector<Vec<D>>& fluid,
                                       const std::vector<Vec<D>>& solid,
                                       std::size_t solid_count) const {
-  if (!valid_ || solid_count != solid_count_ || fluid.size() != fluid_at_.size() ||
-      solid.size() < solid_count || solid.size() - solid_count != image_count_)
-    return true;
+  if (stale(fluid, solid, solid_count)) return true;
   const double half = 0.5 * skin_;
   return moved_beyond<D>(fluid.data(), fluid_at_.data(), static_cast<long>(fluid.size()), half) ||
          moved_beyond<D>(solid.data(), solid_at_.data(), static_cast<long>(solid_count), half);
@@ -65,6 +70,10 @@ template <int D>
 const FluidFamily& WallVerletList<D>::update(const std::vector<Vec<D>>& fluid,
                                              const std::vector<Vec<D>>& solid,
                                              std::size_t solid_count) {
+  if (fixed_pairs_ && !stale(fluid, solid, solid_count)) {
+    reweigh_family<D>(fluid, solid, family_, inv_width2_, weights_);
+    return family_;
+  }
   if (needs_rebuild(fluid, solid, solid_count)) rebuild(fluid, solid, solid_count);
   filter_candidates<D>(fluid, solid, candidates_, horizon_, inv_width2_, family_, weights_, scratch_);
   return family_;

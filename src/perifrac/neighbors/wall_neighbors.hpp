@@ -38,6 +38,9 @@ class WallVerletList {
   bool needs_rebuild(const std::vector<Vec<D>>& fluid, const std::vector<Vec<D>>& solid,
                      std::size_t solid_count) const;
   void invalidate() { valid_ = false; }
+  // Fixed pairs, as FluidVerletList::fix_pairs: after a rebuild and its filter, updates
+  // only re-weigh the family at the current positions.
+  void fix_pairs() { fixed_pairs_ = true; }
 
   const FluidFamily& family() const { return family_; }
   // omega(|y_w - y_i|) of each bond of family(), computed by the filter.
@@ -64,6 +67,10 @@ class WallVerletList {
   }
 
  private:
+  // Never built, invalidated, or the point sets changed in size: a rebuild even with
+  // fixed pairs.
+  bool stale(const std::vector<Vec<D>>& fluid, const std::vector<Vec<D>>& solid,
+             std::size_t solid_count) const;
   void rebuild(const std::vector<Vec<D>>& fluid, const std::vector<Vec<D>>& solid,
                std::size_t solid_count);
 
@@ -72,6 +79,7 @@ class WallVerletList {
   double inv_width2_;
   double image_cover_;
   bool valid_ = false;
+  bool fixed_pairs_ = false;
   long builds_ = 0;
   std::size_t solid_count_ = 0;
   std::size_t image_count_ = 0;
