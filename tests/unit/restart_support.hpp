@@ -162,11 +162,24 @@ inline std::string solid_bilinear() {
   return yaml;
 }
 
+// kStatic loaded by water held at 1 MPa above the plate (reaching 2 delta across x = 0)
+// instead of the face pressure: a fluid that is all held keeps the pairs of its first
+// build (neighbors/fluid_neighbors.hpp, fix_pairs), which a restart must keep too.
+inline std::string static_held_fluid() {
+  std::string yaml = kStatic;
+  const std::size_t from = yaml.find("boundary_conditions:"), to = yaml.find("apertures:");
+  yaml.replace(from, to - from,
+               "fluids:\n  - {name: water, region: {box: {min: [-0.6, 0.5], max: [1.0, 1.1]}}, "
+               "rho0: 998, sound_speed: 1500, tait_exponent: 7, hold_pressure: 1e6}\n");
+  return yaml;
+}
+
 inline std::vector<RestartCase> restart_cases() {
   return {{"solid_dynamic", kSolid, 150, 0},
           {"solid_bilinear", solid_bilinear(), 150, 0},
           {"solid_dynamic_3d", kSolid3d, 40, 0},
           {"static_adr", kStatic, 100, 4, "time.max_iterations"},
+          {"static_held_fluid", static_held_fluid(), 100, 4, "time.max_iterations"},
           {"fluid_inflow", kFluid, 150, 0},
           {"contact", kContact, 60, 0}};
 }
