@@ -32,3 +32,9 @@ def l1_error_finite_body(res: dict, p: float) -> float:
     factor = np.interp(SAMPLE_FRACTIONS, FINITE_BODY["x_over_l"], FINITE_BODY["factor"])
     w_fb = sneddon(x, p, res["l"], res["e_prime"]) * factor
     return float(np.mean(np.abs(opening_at(res, SAMPLE_FRACTIONS) - w_fb) / w_fb))
+
+
+def max_rel_diff(res: dict, reference: dict) -> float:
+    """Largest |w - w_ref| / |w_ref| of two runs' openings at the metric samples."""
+    w, w_ref = opening_at(res, SAMPLE_FRACTIONS), opening_at(reference, SAMPLE_FRACTIONS)
+    return float(np.max(np.abs(w - w_ref) / np.abs(w_ref)))

@@ -16,8 +16,13 @@ FluidVerletList<D>::FluidVerletList(double horizon, double skin, double inv_widt
 }
 
 template <int D>
+bool FluidVerletList<D>::stale(const std::vector<Vec<D>>& positions) const {
+  return !valid_ || positions.size() != built_at_.size();
+}
+
+template <int D>
 bool FluidVerletList<D>::needs_rebuild(const std::vector<Vec<D>>& positions) const {
-  if (!valid_ || positions.size() != built_at_.size()) return true;
+  if (stale(positions)) return true;
   return moved_beyond<D>(positions.data(), built_at_.data(), static_cast<long>(positions.size()),
                          0.5 * skin_);
 }
@@ -46,7 +51,7 @@ void FluidVerletList<D>::filter(const std::vector<Vec<D>>& positions) {
 
 template <int D>
 const FluidFamily& FluidVerletList<D>::update(const std::vector<Vec<D>>& positions) {
-  if (fixed_pairs_ && valid_ && positions.size() == built_at_.size()) {
+  if (fixed_pairs_ && !stale(positions)) {
     reweigh_family<D>(positions, positions, family_, inv_width2_, weights_);
     return family_;
   }

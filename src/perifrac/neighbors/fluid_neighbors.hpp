@@ -80,6 +80,8 @@ class FluidVerletList {
   void restored(const std::vector<Vec<D>>& positions);
 
  private:
+  // Never built, invalidated, or the point count changed: a rebuild even with fixed pairs.
+  bool stale(const std::vector<Vec<D>>& positions) const;
   void filter(const std::vector<Vec<D>>& positions);
 
   double horizon_;
