@@ -15,6 +15,10 @@ struct BondFamilies {
   std::vector<Index> partner;
   std::vector<float> weight;  // omega(|xi|) * beta (partial-volume share); V_j is applied in the loop
   std::vector<std::uint8_t> intact;  // 1 intact, 0 broken (irreversible)
+  // |xi| of each bond half, computed once from the reference positions: the sweeps would
+  // otherwise take a square root for it per bond and pass, and they are bound by the
+  // sqrt/div unit (docs/performance.md). Same expression as before, so bit-identical.
+  std::vector<double> length;
   // The peak stretch each bond has reached: only where a material softens
   // (fracture_law: bilinear), else empty.
   std::vector<float> peak_stretch;
@@ -23,7 +27,7 @@ struct BondFamilies {
   std::size_t bonds() const { return partner.size(); }
   std::size_t bytes() const {
     return offset.capacity() * sizeof(std::int64_t) + partner.capacity() * sizeof(Index) +
-           weight.capacity() * sizeof(float) + intact.capacity() +
+           weight.capacity() * sizeof(float) + intact.capacity() + length.capacity() * sizeof(double) +
            peak_stretch.capacity() * sizeof(float);
   }
 };

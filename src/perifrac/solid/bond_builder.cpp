@@ -228,6 +228,7 @@ BondFamilies build_bonds(PointStore<D>& points, const std::vector<MaterialLaw>& 
   const auto total = static_cast<std::size_t>(bonds.offset[n]);
   bonds.partner.resize(total);
   bonds.weight.resize(total);
+  bonds.length.resize(total);
   bonds.intact.assign(total, 1);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
@@ -237,6 +238,7 @@ BondFamilies build_bonds(PointStore<D>& points, const std::vector<MaterialLaw>& 
       const Index j = partners[i][b];
       bonds.partner[k] = j;
       bonds.weight[k] = weights[i][b];
+      bonds.length[k] = (points.reference[j] - points.reference[i]).norm();
       m += weights[i][b] * (points.reference[j] - points.reference[i]).squaredNorm() * points.volume[j];
     }
     points.weighted_volume[i] = m;

@@ -27,7 +27,6 @@ void CorrespondenceForces<D>::prepare(const PointStore<D>& points, const BondFam
   // stiffness of the family, spread evenly over its bonds (a per-point constant keeps
   // T_s = g w z the exact derivative of the energy (g/2) sum w |z|^2 V).
   scale_.assign(n, 0.0);
-  const auto* X = points.reference.data();
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     const MaterialLaw& law = laws_[points.material[i]];
@@ -37,7 +36,7 @@ void CorrespondenceForces<D>::prepare(const PointStore<D>& points, const BondFam
       const Index j = bonds.partner[k];
       const double wv = bonds.weight[k] * points.volume[j];
       weighted += wv;
-      inverse_length += wv / (X[j] - X[i]).norm();
+      inverse_length += wv / bonds.length[k];
     }
     scale_[i] = weighted > 0 ? law.pmb_c * inverse_length / weighted : 0.0;
   }
@@ -68,7 +67,7 @@ long CorrespondenceForces<D>::state_pass(PointStore<D>& points, BondFamilies& bo
       const Index j = bonds.partner[k];
       const Vec<D> xi = X[j] - X[i];
       const Vec<D> Y = y[j] - y[i];
-      const double r0 = xi.norm();
+      const double r0 = bonds.length[k];
       if (bond_breaks(Y.norm() - r0, r0, s_c, flags[i], flags[j])) {
         bonds.intact[k] = 0;
         ++broken_here;

@@ -22,7 +22,6 @@ long SolidForces<D>::state_pass(PointStore<D>& points, BondFamilies& bonds, bool
   coeff_a_.resize(n);
   coeff_b_.resize(n);
   if (damage_dirty_.size() != static_cast<std::size_t>(n)) damage_dirty_.assign(n, 1);
-  const auto* X = points.reference.data();
   const auto* y = points.position.data();
   const double* V = points.volume.data();
   const std::uint8_t* flags = points.flags.data();
@@ -53,7 +52,7 @@ long SolidForces<D>::state_pass(PointStore<D>& points, BondFamilies& bonds, bool
     for (std::int64_t k = begin; k < end; ++k) {
       if (!bonds.intact[k]) continue;
       const Index j = bonds.partner[k];
-      const double r0 = (X[j] - X[i]).norm();
+      const double r0 = bonds.length[k];
       const double e = (y[j] - y[i]).norm() - r0;
       if (bond_breaks(e, r0, s_c, flags[i], flags[j])) {
         bonds.intact[k] = 0;
@@ -101,7 +100,6 @@ void SolidForces<D>::copy_state_to_images(PointStore<D>& points) {
 template <int D>
 void SolidForces<D>::force_pass(PointStore<D>& points, const BondFamilies& bonds) {
   const long n = static_cast<long>(points.size());
-  const auto* X = points.reference.data();
   const auto* y = points.position.data();
   const double* V = points.volume.data();
   // f_i = sum_j (t_ij + t_ji) Y/|Y| V_j over intact bonds.
@@ -120,7 +118,7 @@ void SolidForces<D>::force_pass(PointStore<D>& points, const BondFamilies& bonds
         const Index j = bonds.partner[k];
         const Vec<D> Y = y[j] - y[i];
         const double r = Y.norm();
-        const double r0 = (X[j] - X[i]).norm();
+        const double r0 = bonds.length[k];
         const double e = r - r0;
         const double w = softening ? softened_weight(law, bonds, k) : bonds.weight[k];
         const double t = pmb ? pmb::bond_force(w, r0, e, b_i)
@@ -149,7 +147,7 @@ std::vector<double> SolidForces<D>::point_stiffness(const PointStore<D>& points,
     double stiffness = 0;
     for (std::int64_t k = begin; k < end; ++k) {
       const Index j = bonds.partner[k];
-      const double r0 = (points.reference[j] - points.reference[i]).norm();
+      const double r0 = bonds.length[k];
       double c = 0;
       if (law.model == SolidModel::pmb) {
         c = pmb::bond_stiffness(law, bonds.weight[k], r0);
@@ -171,7 +169,6 @@ void SolidForces<D>::energy_density(const PointStore<D>& points, const BondFamil
                                     std::vector<double>& out) const {
   const long n = static_cast<long>(points.size());
   out.assign(n, 0.0);
-  const auto* X = points.reference.data();
   const auto* y = points.position.data();
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
@@ -186,7 +183,7 @@ void SolidForces<D>::energy_density(const PointStore<D>& points, const BondFamil
     for (std::int64_t k = begin; k < end; ++k) {
       if (!bonds.intact[k]) continue;
       const Index j = bonds.partner[k];
-      const double r0 = (X[j] - X[i]).norm();
+      const double r0 = bonds.length[k];
       const double e = (y[j] - y[i]).norm() - r0;
       // A softened bond stores the energy of its secant stiffness.
       const double w = softening ? softened_weight(law, bonds, k) : bonds.weight[k];
@@ -204,7 +201,6 @@ template <int D>
 void SolidForces<D>::update_damage(PointStore<D>& points, const BondFamilies& bonds) {
   const long n = static_cast<long>(points.size());
   if (damage_dirty_.size() != static_cast<std::size_t>(n)) damage_dirty_.assign(n, 1);
-  const auto* X = points.reference.data();
 #pragma omp parallel for schedule(dynamic, 1024)
   for (long i = 0; i < n; ++i) {
     if (!damage_dirty_[i]) continue;
@@ -219,7 +215,7 @@ void SolidForces<D>::update_damage(PointStore<D>& points, const BondFamilies& bo
     for (std::int64_t k = begin; k < end; ++k) {
       const Index j = bonds.partner[k];
       // weight = omega * beta; damage weighs bonds by beta V' only (Eq. 12).
-      const double share = bonds.weight[k] / omega((X[j] - X[i]).norm()) * points.volume[j];
+      const double share = bonds.weight[k] / omega(bonds.length[k]) * points.volume[j];
       all += share;
       if (bonds.intact[k]) intact += share;
     }

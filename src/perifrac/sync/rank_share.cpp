@@ -71,6 +71,7 @@ void keep_share(BondFamilies& bonds, const RankShare& share) {
     for (std::int64_t b = bonds.offset[i]; b < bonds.offset[i + 1]; ++b) {
       local.partner.push_back(share.local_of_whole[bonds.partner[b]]);  // always on this rank
       local.weight.push_back(bonds.weight[b]);
+      if (!bonds.length.empty()) local.length.push_back(bonds.length[b]);
       local.intact.push_back(bonds.intact[b]);
       if (!bonds.peak_stretch.empty()) local.peak_stretch.push_back(bonds.peak_stretch[b]);
     }
