@@ -14,10 +14,10 @@ namespace perifrac {
 namespace {
 
 // Per point: the store's fields, the cell sort and the output buffers (measured: 2D 300 B,
-// 3D 450 B without bonds); per bond half: partner, weight and intact flag, plus the
-// builder's per-point partner and weight lists while they are copied (9 + 8 bytes).
+// 3D 450 B without bonds); per bond half: partner, weight, intact flag and reference length,
+// plus the builder's per-point partner and weight lists while they are copied (17 + 8 bytes).
 constexpr double kBytesPerPoint = 500;
-constexpr double kBytesPerBondHalf = 17;
+constexpr double kBytesPerBondHalf = 25;
 
 double points_in_bounds(const BodySpec& body, const BodyLattice& lattice, int dimension) {
   Vec3 lower, upper;
