@@ -15,9 +15,9 @@ struct BondFamilies {
   std::vector<Index> partner;
   std::vector<float> weight;  // omega(|xi|) * beta (partial-volume share); V_j is applied in the loop
   std::vector<std::uint8_t> intact;  // 1 intact, 0 broken (irreversible)
-  // |xi| of each bond half, computed once from the reference positions: the sweeps would
-  // otherwise take a square root for it per bond and pass, and they are bound by the
-  // sqrt/div unit (docs/performance.md). Same expression as before, so bit-identical.
+  // |xi| = (X_j - X_i).norm() of each bond half, computed once by the bond build: the sweeps
+  // would otherwise take a square root for it per bond and pass, and they are bound by the
+  // sqrt/div unit (docs/performance.md). Empty in the precracks' cut lists, which no sweep reads.
   std::vector<double> length;
   // The peak stretch each bond has reached: only where a material softens
   // (fracture_law: bilinear), else empty.

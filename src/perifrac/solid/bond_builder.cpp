@@ -238,8 +238,9 @@ BondFamilies build_bonds(PointStore<D>& points, const std::vector<MaterialLaw>& 
       const Index j = partners[i][b];
       bonds.partner[k] = j;
       bonds.weight[k] = weights[i][b];
-      bonds.length[k] = (points.reference[j] - points.reference[i]).norm();
-      m += weights[i][b] * (points.reference[j] - points.reference[i]).squaredNorm() * points.volume[j];
+      const Vec<D> xi = points.reference[j] - points.reference[i];
+      bonds.length[k] = xi.norm();
+      m += weights[i][b] * xi.squaredNorm() * points.volume[j];
     }
     points.weighted_volume[i] = m;
   }
