@@ -174,9 +174,17 @@ inline std::string static_held_fluid() {
   return yaml;
 }
 
+// The solid case with an in-situ phase of `steps` steps: the bonds' in-situ stretches are
+// state once the phase has ended (a checkpoint after it carries them, one before it not).
+inline std::string solid_in_situ(long steps) {
+  return std::string(kSolid) + "in_situ: {steps: " + std::to_string(steps) + ", damping: 100}\n";
+}
+
 inline std::vector<RestartCase> restart_cases() {
   return {{"solid_dynamic", kSolid, 150, 0},
           {"solid_bilinear", solid_bilinear(), 150, 0},
+          {"in_situ_ends_before_the_checkpoint", solid_in_situ(100), 150, 0},
+          {"in_situ_ends_after_the_checkpoint", solid_in_situ(200), 150, 0},
           {"solid_dynamic_3d", kSolid3d, 40, 0},
           {"static_adr", kStatic, 100, 4, "time.max_iterations"},
           {"static_held_fluid", static_held_fluid(), 100, 4, "time.max_iterations"},

@@ -81,6 +81,7 @@ fluids:
 coupling: {wall_model: paper, slip: free_slip, mirror_walls: false, wall_sampling: solid_points,
            crack_flow: lubrication, crack_feed: points, crack_inlet: [0.5, 0.5]}
 contact: {distance: 0.8, stiffness: 20, self_contact: true, skin: 0.25}
+in_situ: {steps: 400, damping: 2e4, fracture_reference: undeformed}
 time: {steps: 1e4, dt: 1e-7, safety_factor: 0.6}
 output: {frame_every: 100, series_every: 10, fields: [damage, velocity], checkpoint_every: 500,
         checkpoint_wall_seconds: 1800.5}
@@ -113,6 +114,7 @@ probes: [{point: [0.1, 0.1, 0.1], field: displacement}]
 contact: {}
 fluids: [{name: crack_water, rho0: 1000, sound_speed: 1500, viscosity: 1e-3}]
 coupling: {crack_flow: lubrication, crack_inlet: [0.1, 0.05, 0.05], crack_injection_rate: 1e-5}
+in_situ: {steps: 40}
 time: {end_time: 1e-4}
 )";
 
@@ -214,6 +216,7 @@ void expect_same_spec(const CaseSpec& a, const CaseSpec& b) {
   expect_same_fields(coupling_params(), a.coupling, b.coupling, dim);
   EXPECT_EQ(a.contact.enabled, b.contact.enabled);
   expect_same_fields(contact_params(), a.contact, b.contact, dim);
+  expect_same_fields(in_situ_params(), a.in_situ, b.in_situ, dim);
   expect_same_fields(time_params(), a.time, b.time, dim);
   EXPECT_EQ(std::tuple(a.time.steps, a.time.end_time), std::tuple(b.time.steps, b.time.end_time));
   expect_same_fields(output_params(), a.output, b.output, dim);
@@ -291,7 +294,9 @@ TEST(RoundTrip, EveryBoundKeyIsSetInSomeCase) {
   std::vector<const ContactSpec*> contacts;
   std::vector<const TimeSpec*> times;
   std::vector<const OutputSpec*> outputs;
+  std::vector<const InSituSpec*> in_situs;
   for (const CaseSpec& c : cases) {
+    in_situs.push_back(&c.in_situ);
     specs.push_back(&c);
     for (const auto& entry : c.materials) materials.push_back(&entry.second);
     for (const FluidSpec& f : c.fluids)
@@ -316,6 +321,7 @@ TEST(RoundTrip, EveryBoundKeyIsSetInSomeCase) {
   expect_set_somewhere(inflow_params(), inflows, dim);
   expect_set_somewhere(coupling_params(), couplings, dim);
   expect_set_somewhere(contact_params(), contacts, dim);
+  expect_set_somewhere(in_situ_params(), in_situs, dim);
   expect_set_somewhere(time_params(), times, dim);
   expect_set_somewhere(output_params(), outputs, dim);
 }

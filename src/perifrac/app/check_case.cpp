@@ -74,6 +74,7 @@ int check_dimension(const CaseSpec& spec, std::size_t max_memory) {
   else
     fmt::print("stable dt {:.6g} s, dt {:.6g} s{}, {} steps\n", sim.stable_dt(), sim.dt(),
                sim.dt() > sim.stable_dt() ? " (EXCEEDS the stable step)" : "", sim.total_steps());
+  if (spec.in_situ.enabled()) fmt::print("{}\n", in_situ_description(spec.in_situ, sim.dt(), spec.damping));
   if (const auto* contact = sim.contact())
     fmt::print("contact: distance {:.6g} m, skin {:.6g} m, stiffness {} x micromodulus, self-contact {}\n",
                contact->parameters().distance, contact->parameters().skin, spec.contact.stiffness,

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "perifrac/solid/material_law.hpp"
+#include "perifrac/spec/in_situ_spec.hpp"
 
 namespace perifrac {
 
@@ -41,6 +42,34 @@ inline nlohmann::json fracture_json(const std::vector<MaterialLaw>& laws) {
                      {"fracture_law", law.softens() ? "bilinear" : "brittle"},
                      {"softening_onset_stretch", law.softening_onset}};
   return all;
+}
+
+// The in-situ phase (`in_situ`) for `check` and the run log; empty when there is none.
+inline std::string in_situ_description(const InSituSpec& in_situ, double dt, double case_damping) {
+  if (!in_situ.enabled()) return "";
+  return fmt::format("in situ: steps 0-{} (to t = {:.6g} s) without bond breaking, damping {:.6g} 1/s; "
+                     "then the criterion counts from {}",
+                     in_situ.steps, static_cast<double>(in_situ.steps) * dt, in_situ.damping.value_or(case_damping),
+                     in_situ.measures_from_in_situ() ? "each bond's tensile stretch then (fracture_reference: in_situ)"
+                                                     : "the unstressed lattice (fracture_reference: undeformed)");
+}
+
+// The set-up lines of the run log: the criterion of each breakable material, the phase.
+inline std::vector<std::string> fracture_setup_lines(const std::vector<MaterialLaw>& laws, const InSituSpec& in_situ,
+                                                     double dt, double case_damping) {
+  std::vector<std::string> lines;
+  for (const MaterialLaw& law : laws)
+    if (law.critical_stretch > 0)
+      lines.push_back(fmt::format("material {}: critical stretch {}", law.name, fracture_description(law)));
+  if (in_situ.enabled()) lines.push_back(in_situ_description(in_situ, dt, case_damping));
+  return lines;
+}
+
+inline nlohmann::json in_situ_json(const InSituSpec& in_situ, double dt, double case_damping) {
+  return {{"steps", in_situ.steps},
+          {"end_time", static_cast<double>(in_situ.steps) * dt},
+          {"damping", in_situ.damping.value_or(case_damping)},
+          {"fracture_reference", in_situ.measures_from_in_situ() ? "in_situ" : "undeformed"}};
 }
 
 }  // namespace perifrac

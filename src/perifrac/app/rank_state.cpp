@@ -96,7 +96,8 @@ std::vector<T> gather_families(const std::vector<T>& per_bond, const Simulation<
 }
 
 bool is_point_array(const std::string& name) { return name.rfind("solid/points/", 0) == 0; }
-// Arrays with one entry per bond half, in the families' order (flags, peak stretch).
+// Arrays with one entry per bond half, in the families' order (flags, peak and in-situ
+// stretch; the in-situ stretches empty until the phase ends).
 bool is_bond_array(const std::string& name) { return name.rfind("solid/bonds/", 0) == 0; }
 // Arrays of the owned points alone (empty until the relaxation's first iteration).
 bool is_owned_array(const std::string& name) { return name.rfind("relaxation/", 0) == 0; }
@@ -133,6 +134,10 @@ class GatheringVisitor final : public StateVisitor<D> {
   void pass(const std::string& name, std::vector<T>& values) {
     if constexpr (std::is_arithmetic_v<T>) {  // the bonds hold flags and numbers only
       if (is_bond_array(name)) {
+        if (values.empty()) {  // not yet filled (the in-situ stretches): the same on every rank
+          if (file_) file_->array(name, values);
+          return;
+        }
         std::vector<T> whole = gather_families(values, sim_);
         if (file_) file_->array(name, whole);
         return;
@@ -181,6 +186,10 @@ class ScatteringVisitor final : public StateVisitor<D> {
     file_.array(name, whole);
     if (is_bond_array(name)) {
       const BondFamilies& bonds = sim_.bonds();
+      if (whole.empty()) {  // not yet filled when it was written
+        values.clear();
+        return;
+      }
       if (whole.size() != static_cast<std::size_t>(whole_offset_.back()))
         throw std::runtime_error("the checkpoint's " + name + " and bond offsets differ in number");
       values.resize(bonds.bonds());

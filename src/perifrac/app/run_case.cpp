@@ -285,9 +285,8 @@ void CaseRunner<D>::print_setup() const {
   if (const auto* fluid = sim_.fluid())
     fmt::print(stderr, "perifrac: {} fluid points, fluid dt {:.4g} s\n", fluid->points().size(),
                fluid->time_step());
-  for (const auto& law : sim_.laws())
-    if (law.critical_stretch > 0)
-      fmt::print(stderr, "perifrac: material {}: critical stretch {}\n", law.name, fracture_description(law));
+  for (const std::string& line : fracture_setup_lines(sim_.laws(), sim_.spec().in_situ, sim_.dt(), sim_.spec().damping))
+    fmt::print(stderr, "perifrac: {}\n", line);
 }
 
 template <int D>

@@ -55,6 +55,7 @@ void write_run_summary(const Simulation<D>& sim, const std::string& dir, const R
     summary["converged"] = state.converged;
   }
   summary["materials"] = fracture_json(sim.laws());
+  if (sim.spec().in_situ.enabled()) summary["in_situ"] = in_situ_json(sim.spec().in_situ, sim.dt(), sim.spec().damping);
   summary["max_damage"] = sim.max_damage();
   summary["broken_bonds"] = sim.broken_bond_halves() / 2;
   if (const auto* contact = sim.contact())

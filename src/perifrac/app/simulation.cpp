@@ -124,6 +124,10 @@ Simulation<D>::Simulation(const CaseSpec& spec, std::size_t memory_limit)
     total_steps_ = *spec_.time.steps;
   else
     total_steps_ = steps_to_end_time(spec_, dt_, stable_dt_);  // refuses 0, overflow, non-finite
+  if (spec_.in_situ.enabled() && spec_.in_situ.steps >= total_steps_)
+    setup_warnings_.push_back(fmt::format("the in-situ phase ({} steps) lasts the whole run ({} steps): no bond "
+                                          "breaks in it (a restart with a later end goes on)",
+                                          spec_.in_situ.steps, total_steps_));
 }
 
 template <int D>

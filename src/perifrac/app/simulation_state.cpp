@@ -28,6 +28,8 @@ void Simulation<D>::visit_state(StateVisitor<D>& visitor) {
   entry("solid/bonds/intact", bonds_.intact);
   // The softening bonds' peak stretch (fracture_law: bilinear; absent otherwise).
   if (!bonds_.peak_stretch.empty()) entry("solid/bonds/peak_stretch", bonds_.peak_stretch);
+  // The in-situ stretches (in_situ: fracture_reference: in_situ; empty before the phase ends).
+  if (spec_.in_situ.measures_from_in_situ()) entry("solid/bonds/in_situ_stretch", bonds_.in_situ_stretch);
   if (fluid_) {
     fluid_->for_each_state(visit_under(visitor, "fluid/"));
     walls_->for_each_state(visit_under(visitor, "walls/"));

@@ -73,7 +73,15 @@ void Simulation<D>::relax_step() {
 template <int D>
 void Simulation<D>::compute_forces(bool allow_breaking, double crack_flow_dt) {
   const Communicator& comm = Communicator::world();
-  broken_halves_ += comm.sum(solid_.state_pass(points_, bonds_, allow_breaking));
+  // The in-situ phase (in_situ.steps N): no bond breaks up to step N, and the state after
+  // step N is the in-situ state, whose stretches become the criterion's reference, once (a
+  // restart past it reads them back). Breaking and injection start with step N + 1.
+  const InSituSpec& in_situ = spec_.in_situ;
+  const bool in_situ_phase = in_situ.enabled() && step_ <= in_situ.steps;
+  if (in_situ.measures_from_in_situ() && step_ >= in_situ.steps && bonds_.in_situ_stretch.empty())
+    solid_.record_in_situ_stretch(points_, bonds_);
+  const bool breaking = allow_breaking && !in_situ_phase;
+  broken_halves_ += comm.sum(solid_.state_pass(points_, bonds_, breaking));
   sync_->solid_state(points_, solid_);
   solid_.force_pass(points_, bonds_);
   solid_.update_damage(points_, bonds_);
@@ -87,6 +95,7 @@ void Simulation<D>::compute_forces(bool allow_breaking, double crack_flow_dt) {
   if (fluid_) fluid_forces();
   // The crack flow on the cells of this step's broken bonds (after the damage sync).
   if (crack_flow_) {
+    crack_flow_->hold_inlet(in_situ_phase);  // the injection starts after the in-situ phase
     if (is_static())
       crack_flow_->evaluate(points_, bonds_, precrack_cut_, broken_halves_);
     else if (crack_mouth_radius_ > 0 && fluid_) {  // crack_feed: points
@@ -191,7 +200,8 @@ template <int D>
 void Simulation<D>::apply_loads() {
   const long n = static_cast<long>(points_.size());
   const Vec<D> g = from3<D>(spec_.gravity);
-  const double c = spec_.damping;
+  const bool in_situ_damping = step_ <= spec_.in_situ.steps && spec_.in_situ.damping;
+  const double c = in_situ_damping ? *spec_.in_situ.damping : spec_.damping;
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     const double rho = points_.density[i];

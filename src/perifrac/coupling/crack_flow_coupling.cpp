@@ -82,8 +82,8 @@ void CrackFlowCoupling<D>::advance(double dt, const PointStore<D>& points, const
   std::vector<std::pair<Index, double>> fixed;
   if (options_.injection_rate) {
     source.assign(n, 0.0);
-    source[inlet] = *options_.injection_rate * tait_density(fluid, 0.0);
-  } else if (options_.inlet_pressure) {
+    if (!inlet_held_) source[inlet] = *options_.injection_rate * tait_density(fluid, 0.0);
+  } else if (options_.inlet_pressure && !inlet_held_) {
     fixed.emplace_back(static_cast<Index>(inlet), *options_.inlet_pressure);
   }
   // Mouths: open cells the fluid's points touch, held at the points' pressure.

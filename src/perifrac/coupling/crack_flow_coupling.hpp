@@ -48,6 +48,8 @@ class CrackFlowCoupling {
   // to take from those points.
   void advance(double dt, const PointStore<D>& points, const BondFamilies& bonds, const BondFamilies& precrack_cut,
                std::int64_t broken_count = -1, const CrackMouths<D>* mouths = nullptr);
+  // While held (the in-situ phase), the inlet neither feeds nor holds a pressure.
+  void hold_inlet(bool held) { inlet_held_ = held; }
   // The last advance's mouths: (the cell's current midpoint, the mass it delivered [kg]).
   const std::vector<std::pair<Vec<D>, double>>& mouth_deliveries() const { return mouth_deliveries_; }
   // How many cells the points fed in the last advance (what they gave: injected_volume()).
@@ -103,6 +105,7 @@ class CrackFlowCoupling {
   std::size_t inlet_cell() const;
 
   CrackFlowOptions options_;
+  bool inlet_held_ = false;
   CrackCells<D> cells_;
   std::vector<double> pressure_;
   std::vector<double> mass_;  // per cell of cells_ (dynamic)

@@ -10,6 +10,7 @@
 #include "perifrac/core/error.hpp"
 #include "perifrac/io/case_reader_contact.hpp"
 #include "perifrac/io/case_reader_fluid.hpp"
+#include "perifrac/io/case_reader_in_situ.hpp"
 #include "perifrac/io/case_reader_sections.hpp"
 #include "perifrac/io/case_reader_static.hpp"
 #include "perifrac/io/case_schema.hpp"
@@ -45,6 +46,7 @@ class Reader {
     read_probes(ctx_, root_, spec_);
     read_apertures(ctx_, root_, dim_, spec_);
     read_time();
+    read_in_situ(ctx_, root_, spec_);
     read_output();
     check_static_case(ctx_, root_, spec_);
     return spec_;

@@ -9,6 +9,7 @@
 
 #include "perifrac/io/case_reader.hpp"
 #include "perifrac/io/case_reader_contact.hpp"
+#include "perifrac/io/case_reader_in_situ.hpp"
 #include "perifrac/io/case_reader_fluid.hpp"
 #include "perifrac/io/case_reader_static.hpp"
 #include "perifrac/io/case_regions.hpp"
@@ -204,6 +205,7 @@ std::string resolved_case_yaml(const CaseSpec& spec) {
   out += apertures_yaml(spec);
   out += fluids_yaml(spec);
   out += contact_yaml(spec);
+  out += in_situ_yaml(spec);
 
   const Section<TimeSpec>& time = time_params();
   put(out, "time:");

@@ -129,6 +129,7 @@ const Section<FluidSpec>& fluid_params();
 const Section<InflowSpec>& inflow_params();        // fluids.N.inflow
 const Section<CouplingSpec>& coupling_params();
 const Section<ContactSpec>& contact_params();
+const Section<InSituSpec>& in_situ_params();
 const Section<TimeSpec>& time_params();
 const Section<OutputSpec>& output_params();
 

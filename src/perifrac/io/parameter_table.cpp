@@ -82,6 +82,7 @@ std::vector<ParamInfo> all_parameters() {
   add(section_info(inflow_params(), "inflow"));
   add(section_info(coupling_params()));
   add(section_info(contact_params()));
+  add(section_info(in_situ_params()));
   add(section_info(time_params()));
   add(section_info(output_params()));
   add(section_info(region_params()));

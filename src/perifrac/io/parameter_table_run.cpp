@@ -38,6 +38,26 @@ const Section<TimeSpec>& time_params() {
   return s;
 }
 
+const Section<InSituSpec>& in_situ_params() {
+  using S = InSituSpec;
+  static const Section<S> s{
+      "in_situ", "in_situ",
+      {
+          {.key = "steps", .type = T::integer, .access = &S::steps, .bounds = {B::at_least_one},
+           .doc = "steps of the in-situ phase: the loads ramp and settle, no bond breaks",
+           .required = true},
+          {.key = "damping", .type = T::number, .access = &S::damping, .bounds = {B::non_negative},
+           .doc = "velocity-proportional damping during the phase only [1/s]",
+           .default_text = "the case's damping"},
+          {.key = "fracture_reference", .type = T::choice,
+           .access = enum_choice<&S::fracture_reference>(), .bounds = {},
+           .doc = "in_situ: s_c counts from each bond's tensile stretch at the phase's end; "
+                  "undeformed: from the unstressed lattice (breaking only deferred)",
+           .choices = "in_situ|undeformed", .choice_noun = "fracture reference"},
+      }};
+  return s;
+}
+
 const Section<OutputSpec>& output_params() {
   using S = OutputSpec;
   static const Section<S> s{

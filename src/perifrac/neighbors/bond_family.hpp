@@ -22,13 +22,17 @@ struct BondFamilies {
   // The peak stretch each bond has reached: only where a material softens
   // (fracture_law: bilinear), else empty.
   std::vector<float> peak_stretch;
+  // Each bond's tensile stretch at the end of the in-situ phase (0 where it was compressed),
+  // from which the fracture criterion counts (in_situ: fracture_reference: in_situ); empty
+  // before then and otherwise.
+  std::vector<float> in_situ_stretch;
 
   std::size_t points() const { return offset.empty() ? 0 : offset.size() - 1; }
   std::size_t bonds() const { return partner.size(); }
   std::size_t bytes() const {
     return offset.capacity() * sizeof(std::int64_t) + partner.capacity() * sizeof(Index) +
            weight.capacity() * sizeof(float) + intact.capacity() + length.capacity() * sizeof(double) +
-           peak_stretch.capacity() * sizeof(float);
+           (peak_stretch.capacity() + in_situ_stretch.capacity()) * sizeof(float);
   }
 };
 

@@ -52,6 +52,7 @@ long CorrespondenceForces<D>::state_pass(PointStore<D>& points, BondFamilies& bo
   const auto* y = points.position.data();
   const double* V = points.volume.data();
   const std::uint8_t* flags = points.flags.data();
+  const float* in_situ = bonds.in_situ_stretch.empty() ? nullptr : bonds.in_situ_stretch.data();
   long broken = 0, singular = 0;
 #pragma omp parallel for schedule(static) reduction(+ : broken, singular)
   for (long i = 0; i < n; ++i) {
@@ -68,7 +69,8 @@ long CorrespondenceForces<D>::state_pass(PointStore<D>& points, BondFamilies& bo
       const Vec<D> xi = X[j] - X[i];
       const Vec<D> Y = y[j] - y[i];
       const double r0 = bonds.length[k];
-      if (bond_breaks(Y.norm() - r0, r0, s_c, flags[i], flags[j])) {
+      const double e_fail = Y.norm() - r0 - (in_situ ? in_situ[k] * r0 : 0.0);  // from the in-situ state
+      if (bond_breaks(e_fail, r0, s_c, flags[i], flags[j])) {
         bonds.intact[k] = 0;
         ++broken_here;
         continue;

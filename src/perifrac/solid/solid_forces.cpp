@@ -1,5 +1,6 @@
 #include "perifrac/solid/solid_forces.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "perifrac/solid/bond_breaking.hpp"
@@ -28,6 +29,7 @@ long SolidForces<D>::state_pass(PointStore<D>& points, BondFamilies& bonds, bool
   long broken = 0;
   any_correspondence_ = has_correspondence();
   prepare_bonds(bonds);
+  const float* in_situ = bonds.in_situ_stretch.empty() ? nullptr : bonds.in_situ_stretch.data();
 
   // Bond breaking and the dilatation sum (correspondence: its own pass below).
 #pragma omp parallel for schedule(static) reduction(+ : broken)
@@ -54,7 +56,9 @@ long SolidForces<D>::state_pass(PointStore<D>& points, BondFamilies& bonds, bool
       const Index j = bonds.partner[k];
       const double r0 = bonds.length[k];
       const double e = (y[j] - y[i]).norm() - r0;
-      if (bond_breaks(e, r0, s_c, flags[i], flags[j])) {
+      // The criterion's extension: from the in-situ state where one was recorded.
+      const double e_fail = in_situ ? e - in_situ[k] * r0 : e;
+      if (bond_breaks(e_fail, r0, s_c, flags[i], flags[j])) {
         bonds.intact[k] = 0;
         ++broken_here;
         continue;
@@ -62,7 +66,7 @@ long SolidForces<D>::state_pass(PointStore<D>& points, BondFamilies& bonds, bool
       double w = bonds.weight[k];
       if (softening) {
         float& peak = bonds.peak_stretch[k];
-        const double stretch = e / r0;
+        const double stretch = e_fail / r0;
         if (s_c > 0 && stretch > peak && !((flags[i] | flags[j]) & kNoFail)) peak = static_cast<float>(stretch);
         w = softened_weight(law, bonds, k);
       }
@@ -195,6 +199,23 @@ void SolidForces<D>::energy_density(const PointStore<D>& points, const BondFamil
     out[i] = law.model == SolidModel::pmb ? sum : lps::energy_density(law, sum, theta, m);
   }
   if (correspondence_.active()) correspondence_.energy_density(points, bonds, out);
+}
+
+template <int D>
+void SolidForces<D>::record_in_situ_stretch(const PointStore<D>& points, BondFamilies& bonds) const {
+  const long n = static_cast<long>(points.size());
+  const auto* y = points.position.data();
+  bonds.in_situ_stretch.assign(bonds.bonds(), 0.0f);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i)
+    for (std::int64_t k = bonds.offset[i]; k < bonds.offset[i + 1]; ++k) {
+      const double r0 = bonds.length[k];
+      // Only the tension: a bond compressed in situ must still be stretched to s_c to break,
+      // so that a bond never breaks, and drops its force, while it is in compression (a
+      // compressive force released at once kicks its neighbours past s_c: the block shatters).
+      const double stretch = ((y[bonds.partner[k]] - y[i]).norm() - r0) / r0;
+      bonds.in_situ_stretch[k] = static_cast<float>(std::max(stretch, 0.0));
+    }
 }
 
 template <int D>

@@ -90,6 +90,11 @@ class SolidForces {
   void energy_density(const PointStore<D>& points, const BondFamilies& bonds,
                       std::vector<double>& out) const;
 
+  // Stores every bond's current stretch, where it is tensile (else 0), in
+  // bonds.in_situ_stretch: from now on the fracture criterion (and a softening bond's peak)
+  // counts from it (in_situ: the end of the phase).
+  void record_in_situ_stretch(const PointStore<D>& points, BondFamilies& bonds) const;
+
   // Damage (Eq. 12) of the points whose families changed since the last call.
   void update_damage(PointStore<D>& points, const BondFamilies& bonds);
   void mark_all_damage_dirty(std::size_t n) { damage_dirty_.assign(n, 1); }

@@ -12,14 +12,10 @@
 
 #include "perifrac/core/types.hpp"
 #include "perifrac/geometry/region.hpp"
+#include "perifrac/spec/in_situ_spec.hpp"
+#include "perifrac/spec/source_ref.hpp"
 
 namespace perifrac {
-
-struct SourceRef {  // where a value came from in the case file
-  int line = 0;
-  int column = 0;
-  std::string key;
-};
 
 enum class SolidModel { lps, pmb, correspondence };
 enum class InfluenceKind { gaussian, constant, inverse_distance };
@@ -348,6 +344,7 @@ struct CaseSpec {
   ContactSpec contact;
   Vec3 gravity = Vec3::Zero();
   double damping = 0;  // velocity-proportional damping coefficient [1/s]
+  InSituSpec in_situ;
   TimeSpec time;
   OutputSpec output;
   double horizon() const { return horizon_factor * spacing; }

@@ -74,6 +74,7 @@ void keep_share(BondFamilies& bonds, const RankShare& share) {
       if (!bonds.length.empty()) local.length.push_back(bonds.length[b]);
       local.intact.push_back(bonds.intact[b]);
       if (!bonds.peak_stretch.empty()) local.peak_stretch.push_back(bonds.peak_stretch[b]);
+      if (!bonds.in_situ_stretch.empty()) local.in_situ_stretch.push_back(bonds.in_situ_stretch[b]);
     }
     local.offset[k + 1] = static_cast<std::int64_t>(local.partner.size());
   }
