@@ -23,9 +23,11 @@
 #   The injection runs from the first step (the paper starts it after the ramp: the piston
 #   has moved 0.1 mm by then).
 # - In situ (beyond the paper; check --paper leaves it out): no bond breaks during the ramp
-#   and 200 steps after it, and the tensile (Poisson) stretch the confinement leaves in a bond
-#   is the origin of its criterion afterwards (docs/models.md, "The in-situ state"): with the
-#   paper's criterion the borehole wall breaks under the confinement alone (KNOWN_FAILURE).
+#   and 600 steps after it, damped at 5e4 1/s (about the cylinder's lowest frequency, so its
+#   waves settle), and the tensile (Poisson) stretch the confinement leaves in a bond is the
+#   origin of its criterion afterwards (docs/models.md, "The in-situ state"). With the paper's
+#   criterion the borehole wall breaks under the confinement alone, and without the damping
+#   the ramp's waves break it right after the phase (KNOWN_FAILURE).
 # Units SI.
 dimension: 3
 discretization:
@@ -96,7 +98,7 @@ boundary_conditions:
     region: {box: {min: [-0.06, -0.06, -0.01], max: [0.06, 0.06, 0.0045]}}
     fixed: [z]
 damping: 0.01
-in_situ: {steps: 600}
+in_situ: {steps: 1000, damping: 5.0e4}
 probes:
   # Kernel-averaged oil pressure in the open borehole below the tube (paper Fig. 18).
   - {name: below_tube, field: pressure, point: [0, 0, 0.08]}
