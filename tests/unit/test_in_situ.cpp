@@ -32,15 +32,21 @@ boundary_conditions:
 )" + in_situ + "time: {steps: " + std::to_string(steps) + "}\noutput: {frame_every: 0, series_every: 100}\n";
 }
 
+// `perifrac run` of `yaml` (written to dir/case.yaml) into dir/out.
+Result run_case(const TempDir& dir, const std::string& yaml) {
+  write(dir / "case.yaml", yaml);
+  return perifrac({"run", (dir / "case.yaml").string(), "-o", (dir / "out").string()}, dir);
+}
+
 long broken_after(const std::string& yaml) {
   TempDir dir;
-  write(dir / "case.yaml", yaml);
-  const Result r = perifrac({"run", (dir / "case.yaml").string(), "-o", (dir / "out").string()}, dir);
+  const Result r = run_case(dir, yaml);
   EXPECT_EQ(r.code, 0) << r.err;
   return read_json(dir / "out" / "summary.json").value("broken_bonds", -1L);
 }
 
 const std::string kPhase = "in_situ: {steps: 1000, damping: 20000}\n";
+const std::string kUndeformed = "in_situ: {steps: 1000, damping: 20000, fracture_reference: undeformed}\n";
 
 TEST(InSitu, WithoutAPhaseTheStretchedBarBreaks) {
   EXPECT_GT(broken_after(pulled_bar("", 1200)), 0);
@@ -49,8 +55,7 @@ TEST(InSitu, WithoutAPhaseTheStretchedBarBreaks) {
 TEST(InSitu, NoBondBreaksDuringThePhase) {
   // The phase lasts the run (which warns), the strain past 2 s_c.
   TempDir dir;
-  write(dir / "case.yaml", pulled_bar("in_situ: {steps: 1000, damping: 20000, fracture_reference: undeformed}\n", 1000));
-  const Result r = perifrac({"run", (dir / "case.yaml").string(), "-o", (dir / "out").string()}, dir);
+  const Result r = run_case(dir, pulled_bar(kUndeformed, 1000));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(contains(r.err, "warning: the in-situ phase (1000 steps) lasts the whole run")) << r.err;
   EXPECT_EQ(read_json(dir / "out" / "summary.json").value("broken_bonds", -1L), 0);
@@ -64,17 +69,31 @@ TEST(InSitu, TheCriterionCountsFromTheInSituStretch) {
 }
 
 TEST(InSitu, TheUndeformedReferenceBreaksAtTheEndOfThePhase) {
-  EXPECT_GT(broken_after(pulled_bar("in_situ: {steps: 1000, damping: 20000, fracture_reference: undeformed}\n", 1200)), 0);
+  EXPECT_GT(broken_after(pulled_bar(kUndeformed, 1200)), 0);
+}
+
+TEST(InSitu, ACompressedBondStillBreaksAtSc) {
+  // The bar starts compressed by 3e-3 and is pulled: at the phase's end it is still at
+  // about -0.8e-3, at the end at about +0.6e-3. Its in-situ tension is 0, so it must reach
+  // s_c = 1e-3 from its undeformed length: intact (counted from -0.8e-3 it would break).
+  std::string bar = pulled_bar(kPhase, 1640);
+  const std::string body = "region: {box: {min: [0, 0], max: [0.03, 0.008]}}";
+  bar.replace(bar.find(body), body.size(), body + ", initial_displacement_gradient: [[-3e-3, 0], [0, 0]], "
+                                                  "initial_displacement_origin: [0.015, 0]");
+  EXPECT_EQ(broken_after(bar), 0);
+  // The same bar pulled further, to about +1.7e-3: it breaks.
+  std::string further = bar;
+  further.replace(further.find("steps: 1640"), 11, "steps: 2150");
+  EXPECT_GT(broken_after(further), 0);
 }
 
 TEST(InSitu, CheckAndSummaryReportThePhase) {
   TempDir dir;
-  write(dir / "case.yaml", pulled_bar(kPhase, 1200));
+  const Result r = run_case(dir, pulled_bar(kPhase, 1200));
+  ASSERT_EQ(r.code, 0) << r.err;
   const Result c = perifrac({"check", (dir / "case.yaml").string()}, dir);
   EXPECT_EQ(c.code, 0) << c.err;
   EXPECT_TRUE(contains(c.out, "in situ: steps 0-1000")) << c.out;
-  const Result r = perifrac({"run", (dir / "case.yaml").string(), "-o", (dir / "out").string()}, dir);
-  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(contains(r.err, "in situ: steps 0-1000")) << r.err;
   const nlohmann::json s = read_json(dir / "out" / "summary.json");
   EXPECT_EQ(s["in_situ"].value("steps", 0L), 1000);
@@ -101,8 +120,7 @@ time: {steps: 80, dt: 5e-7}
 output: {frame_every: 0, series_every: 10}
 )";
   TempDir dir;
-  write(dir / "case.yaml", yaml);
-  const Result r = perifrac({"run", (dir / "case.yaml").string(), "-o", (dir / "out").string()}, dir);
+  const Result r = run_case(dir, yaml);
   ASSERT_EQ(r.code, 0) << r.err;
   // crack_injected_volume by row (every 10 steps): 0 up to step 50, then 10 x 5e-7 x 1e-4
   // more per row.

@@ -77,7 +77,7 @@ void Simulation<D>::compute_forces(bool allow_breaking, double crack_flow_dt) {
   // step N is the in-situ state, whose stretches become the criterion's reference, once (a
   // restart past it reads them back). Breaking and injection start with step N + 1.
   const InSituSpec& in_situ = spec_.in_situ;
-  const bool in_situ_phase = in_situ.enabled() && step_ <= in_situ.steps;
+  const bool in_situ_phase = in_situ.holds(step_);
   if (in_situ.measures_from_in_situ() && step_ >= in_situ.steps && bonds_.in_situ_stretch.empty())
     solid_.record_in_situ_stretch(points_, bonds_);
   const bool breaking = allow_breaking && !in_situ_phase;
@@ -200,7 +200,7 @@ template <int D>
 void Simulation<D>::apply_loads() {
   const long n = static_cast<long>(points_.size());
   const Vec<D> g = from3<D>(spec_.gravity);
-  const bool in_situ_damping = step_ <= spec_.in_situ.steps && spec_.in_situ.damping;
+  const bool in_situ_damping = spec_.in_situ.holds(step_) && spec_.in_situ.damping;
   const double c = in_situ_damping ? *spec_.in_situ.damping : spec_.damping;
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {

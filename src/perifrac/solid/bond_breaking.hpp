@@ -16,6 +16,12 @@ inline bool bond_breaks(double extension, double r0, double critical_stretch,
          !((flags_i | flags_j) & kNoFail);
 }
 
+// The extension the criterion judges: from the bond's in-situ stretch where one was
+// recorded (in_situ: fracture_reference: in_situ; `in_situ` null otherwise).
+inline double criterion_extension(double extension, double r0, const float* in_situ, std::int64_t k) {
+  return in_situ ? extension - in_situ[k] * r0 : extension;
+}
+
 // The factor g on the bond's elastic force at peak stretch `peak` (1 up to s_0, 0 at s_1):
 // on loading g c s equals the line c s_0 (s_1 - s) / (s_1 - s_0); below the peak, the secant.
 inline double softening_factor(double peak, double onset, double final_stretch) {

@@ -69,7 +69,7 @@ long CorrespondenceForces<D>::state_pass(PointStore<D>& points, BondFamilies& bo
       const Vec<D> xi = X[j] - X[i];
       const Vec<D> Y = y[j] - y[i];
       const double r0 = bonds.length[k];
-      const double e_fail = Y.norm() - r0 - (in_situ ? in_situ[k] * r0 : 0.0);  // from the in-situ state
+      const double e_fail = criterion_extension(Y.norm() - r0, r0, in_situ, k);
       if (bond_breaks(e_fail, r0, s_c, flags[i], flags[j])) {
         bonds.intact[k] = 0;
         ++broken_here;

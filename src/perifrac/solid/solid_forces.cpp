@@ -56,8 +56,7 @@ long SolidForces<D>::state_pass(PointStore<D>& points, BondFamilies& bonds, bool
       const Index j = bonds.partner[k];
       const double r0 = bonds.length[k];
       const double e = (y[j] - y[i]).norm() - r0;
-      // The criterion's extension: from the in-situ state where one was recorded.
-      const double e_fail = in_situ ? e - in_situ[k] * r0 : e;
+      const double e_fail = criterion_extension(e, r0, in_situ, k);
       if (bond_breaks(e_fail, r0, s_c, flags[i], flags[j])) {
         bonds.intact[k] = 0;
         ++broken_here;

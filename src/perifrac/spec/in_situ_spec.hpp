@@ -22,6 +22,9 @@ struct InSituSpec {
   SourceRef source;
 
   bool enabled() const { return steps > 0; }
+  // Whether the force evaluation of `step` belongs to the phase: steps 0 to N (the state
+  // after step N is the in-situ state; breaking and injection start with step N + 1).
+  bool holds(long step) const { return enabled() && step <= steps; }
   bool measures_from_in_situ() const {
     return enabled() && fracture_reference == FractureReference::in_situ;
   }
