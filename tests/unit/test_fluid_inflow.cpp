@@ -1,7 +1,8 @@
 // The inflow boundary (src/perifrac/fluid/fluid_inflow): points are created at the
 // injected rate, prescribed points move at exactly the inflow velocity, points leave the
 // buffer and go free, a rotated lattice repeats its slab by the right period, and the
-// damage_front probe; a volume-rate source (inflow rate) in 2D and 3D.
+// damage_front probe; a volume-rate source (inflow rate) in 2D and 3D; a drained in-situ
+// phase holds the fluid and the piston.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -178,6 +179,42 @@ TEST(FluidInflow, PrescribedPointsMoveAtTheInflowVelocity) {
   for (std::size_t i = 0; i < fp.size(); ++i)
     if (!(fp.flags[i] & kFluidPrescribed)) py += fp.mass[i] * fp.velocity[i][1];
   EXPECT_LT(py, 0.0);
+}
+
+// A drained in-situ phase (in_situ.fluid: drained): through its 50 steps every point keeps
+// its initial density and the piston waits (nothing injected, its points where they began);
+// from step 51 the piston runs, so after 150 steps it has travelled 100 steps' worth. Sealed
+// (the default), it runs from the first step.
+TEST(FluidInflow, ADrainedInSituPhaseHoldsTheFluidAndThePiston) {
+  for (const bool drained : {true, false}) {
+    SCOPED_TRACE(drained);
+    std::string text = tube_case(0, 150);
+    text += drained ? "in_situ: {steps: 50, fluid: drained}\n" : "in_situ: {steps: 50}\n";
+    Simulation<2> sim(read_case_text(text, "tube.yaml"));
+    sim.initialise();
+    const auto& fp = sim.fluid()->points();
+    const std::vector<double> rho0 = fp.density;
+    const std::vector<Vec<2>> y0 = fp.position;
+    std::vector<double> row;
+    for (long s = 1; s <= 50; ++s) sim.step();
+    sim.fluid()->inflow_values(row);
+    if (drained) {
+      EXPECT_EQ(row[0], 0.0);  // injected volume
+      ASSERT_EQ(fp.size(), rho0.size());
+      for (std::size_t i = 0; i < fp.size(); ++i) {
+        ASSERT_EQ(fp.density[i], rho0[i]) << "point " << i;
+        if (fp.flags[i] & kFluidPrescribed) {
+          ASSERT_EQ(fp.position[i], y0[i]) << "point " << i;
+        }
+      }
+    } else {
+      EXPECT_NEAR(row[0], 0.04 * 1.0 * 50 * 5e-5, 1e-12);
+    }
+    for (long s = 51; s <= 150; ++s) sim.step();
+    row.clear();
+    sim.fluid()->inflow_values(row);
+    EXPECT_NEAR(row[0], 0.04 * 1.0 * (drained ? 100 : 150) * 5e-5, 1e-12);
+  }
 }
 
 TEST(FluidInflow, RotatedLatticeRepeatsByItsPeriod) {

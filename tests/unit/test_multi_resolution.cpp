@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <string>
 
 #include "coupled_momentum_support.hpp"
 #include "perifrac/app/simulation.hpp"
+#include "perifrac/geometry/lattice.hpp"
 #include "perifrac/io/case_reader.hpp"
 
 namespace perifrac {
@@ -102,6 +104,44 @@ TEST(MultiResolution, ReactionConservesMomentumAcrossSpacings) {
       EXPECT_LT(m.balance.norm(), 1e-9 * m.solid.norm())
           << "pf " << m.fluid.transpose() << " ps " << m.solid.transpose();
     }
+}
+
+// A coarse disk (0.03 against the fluid's 0.01): its cells make a staircase that leaves
+// nodes of the disk in no cell. fluid_lattice samples every fluid lattice node of the disk
+// once, each moving with a point of the disk within two of its spacings;
+// fluid_lattice_cells only those in the cells (fewer: fails if the gap nodes were kept).
+TEST(MultiResolution, WallSamplesFillACurvedBodysRegion) {
+  const std::string text = R"(dimension: 2
+discretization: {spacing: 0.01}
+materials: {m: {density: 1000, youngs_modulus: 1e5, poisson_ratio: 0.25}}
+bodies:
+  - {name: disk, material: m, region: {cylinder: {center: [0.3, 0.15], radius: 0.1}}, spacing: 0.03}
+fluids:
+  - {name: water, region: {box: {min: [0, 0], max: [0.18, 0.1]}}, rho0: 1000, sound_speed: 10}
+time: {steps: 1}
+)";
+  LatticeSpec fluid_lattice;
+  fluid_lattice.spacing = 0.01;
+  const CaseSpec base = read_case_text(text, "disk.yaml");
+  const std::size_t region_nodes = fill_region(*base.bodies[0].region, fluid_lattice).size();
+  std::size_t samples[2] = {0, 0};
+  for (const int mode : {0, 1}) {
+    const std::string sampling = mode == 0 ? "fluid_lattice" : "fluid_lattice_cells";
+    Simulation<2> sim(read_case_text(text, "disk.yaml", {"coupling.wall_sampling=" + sampling}));
+    sim.initialise();
+    const WallSamples<2>& s = sim.wall_coupling()->walls();
+    std::set<std::pair<long, long>> nodes;
+    for (std::size_t w = 0; w < s.size(); ++w) {
+      const Vec<2> at = sim.points().reference[s.parent[w]] + s.offset[w];
+      EXPECT_TRUE(base.bodies[0].region->contains(to3<2>(at), 2, 1e-9));
+      EXPECT_LE(s.offset[w].norm(), 2 * 0.03 + 1e-12);
+      nodes.insert({std::lround(at[0] / 0.01 - 0.5), std::lround(at[1] / 0.01 - 0.5)});
+    }
+    EXPECT_EQ(nodes.size(), s.size());  // no node twice
+    samples[mode] = s.size();
+  }
+  EXPECT_EQ(samples[0], region_nodes);
+  EXPECT_LT(samples[1], region_nodes);
 }
 
 }  // namespace

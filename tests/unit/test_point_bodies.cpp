@@ -188,7 +188,8 @@ time: {steps: 1}
   EXPECT_FALSE(plan.bond_options(true)[0].partial_volumes);
   const LatticeFrame fluid{0.01, 0, Vec3::Zero()};
   const std::vector<RegionPtr> regions = {sim.spec().bodies[0].region};
-  const WallSamples<2> walls = sample_walls<2>(sim.points(), plan.bodies, regions, fluid, 1.0, true);
+  const WallSamples<2> walls = sample_walls<2>(sim.points(), plan.bodies, regions, fluid, 1.0,
+                                                      WallResampling::region);
   EXPECT_FALSE(walls.resampled);
   EXPECT_EQ(walls.size(), sim.points().size());
 }

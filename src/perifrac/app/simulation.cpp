@@ -147,9 +147,13 @@ void Simulation<D>::build_fluid() {
                                  spec_.fluid_lattice_origin()};
   std::vector<RegionPtr> body_regions;
   for (const BodySpec& body : spec_.bodies) body_regions.push_back(body.region);
-  walls_->set_walls(sample_walls<D>(
-      points_, lattice_plan_.bodies, body_regions, fluid_frame, spec_.thickness,
-      spec_.coupling.wall_sampling == CouplingSpec::WallSampling::fluid_lattice));
+  using Sampling = CouplingSpec::WallSampling;
+  const Sampling sampling = spec_.coupling.wall_sampling;
+  walls_->set_walls(sample_walls<D>(points_, lattice_plan_.bodies, body_regions, fluid_frame,
+                                    spec_.thickness,
+                                    sampling == Sampling::fluid_lattice         ? WallResampling::region
+                                    : sampling == Sampling::fluid_lattice_cells ? WallResampling::cells
+                                                                                : WallResampling::none));
   held_ = std::make_unique<HeldFluidFollower<D>>(*fluid_);
   // A fluid that is all held moves with the solid it loads, so its pairs (with itself and
   // with the walls) are those of the start: lattice pairs lie exactly on the horizon, and

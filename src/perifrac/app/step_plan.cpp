@@ -161,7 +161,11 @@ void Simulation<D>::fluid_advance() {
   // wall (the dam break leaked through its bottom): points with a wall neighbour (families
   // of the last evaluation) are not shifted.
   fluid.shift(dt_, [this](Index i) { return walls_->has_wall(i); });
-  fluid.apply_inflow(dt_);  // prescribed points and new slabs at the inlet
+  // The advance belongs to step_ + 1 (counted after it).
+  if (spec_.in_situ.drains_fluid(step_ + 1))
+    fluid.drain(dt_);  // the borehole open to the pump while the rock is confined
+  else
+    fluid.apply_inflow(dt_);  // prescribed points and new slabs at the inlet
 }
 
 // The fluid's forces at the current configuration, the walls' terms between its phases.

@@ -2,6 +2,10 @@
 
 #include <cmath>
 #include <numbers>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "perifrac/geometry/lattice.hpp"
 
 namespace perifrac {
 
@@ -56,38 +60,132 @@ void nodes_in_cell(const Vec<D>& x, double dx, const Mat<D>& cell_rotation, cons
       }
 }
 
+// A fluid lattice node's integer coordinates, packed (21 bits each, offset): the key of the
+// set of nodes some cell already holds.
+template <int D>
+std::uint64_t node_key(const Vec<D>& node, const LatticeFrame& fluid, const Mat<D>& fluid_rotation) {
+  const Vec<D> local = fluid_rotation.transpose() * (node - from3<D>(fluid.origin));
+  std::uint64_t key = 0;
+  for (int d = 0; d < D; ++d) {
+    const long k = std::lround(local[d] / fluid.spacing - 0.5) + (1L << 20);
+    key |= (static_cast<std::uint64_t>(k) & ((1ULL << 21) - 1)) << (21 * d);
+  }
+  return key;
+}
+
+// The real points of one body bucketed by cells of its spacing, to find a node's nearest.
+template <int D>
+class NearestPoint {
+ public:
+  NearestPoint(const PointStore<D>& solid, int body, double spacing) : solid_(solid), h_(spacing) {
+    for (std::size_t i = 0; i < solid.owned; ++i)
+      if (solid.body[i] == body) cells_[cell_key(solid.reference[i], nullptr)].push_back(static_cast<Index>(i));
+  }
+  // The body's nearest point within two spacings (the lower index on a tie), or -1.
+  Index operator()(const Vec<D>& x) const {
+    Index best = -1;
+    double best_d2 = 4.0 * h_ * h_;
+    const int reach = 2;
+    for (int c = 0; c < static_cast<int>(std::pow(2 * reach + 1, D)); ++c) {
+      long shift[3] = {0, 0, 0};
+      for (int d = 0, rest = c; d < D; ++d, rest /= 2 * reach + 1) shift[d] = rest % (2 * reach + 1) - reach;
+      const auto found = cells_.find(cell_key(x, shift));
+      if (found == cells_.end()) continue;
+      for (const Index i : found->second) {
+        const double d2 = (solid_.reference[i] - x).squaredNorm();
+        if (d2 < best_d2 || (d2 == best_d2 && i < best)) {
+          best_d2 = d2;
+          best = i;
+        }
+      }
+    }
+    return best;
+  }
+
+ private:
+  std::uint64_t cell_key(const Vec<D>& x, const long* shift) const {
+    std::uint64_t key = 0;
+    for (int d = 0; d < D; ++d) {
+      const long k = static_cast<long>(std::floor(x[d] / h_)) + (shift ? shift[d] : 0L) + (1L << 20);
+      key |= (static_cast<std::uint64_t>(k) & ((1ULL << 21) - 1)) << (21 * d);
+    }
+    return key;
+  }
+
+  const PointStore<D>& solid_;
+  double h_;
+  std::unordered_map<std::uint64_t, std::vector<Index>> cells_;
+};
+
 }  // namespace
 
 template <int D>
 WallSamples<D> sample_walls(const PointStore<D>& solid, const std::vector<BodyLattice>& bodies,
                             const std::vector<RegionPtr>& regions, const LatticeFrame& fluid,
-                            double thickness, bool resample) {
+                            double thickness, WallResampling resampling) {
   WallSamples<D> walls;
   const double fluid_volume =
       D == 3 ? std::pow(fluid.spacing, 3) : fluid.spacing * fluid.spacing * thickness;
   const Mat<D> fluid_rotation = rotation<D>(fluid.angle_deg);
-  std::vector<Vec<D>> nodes;
+  auto resampled = [&](int body) {
+    const BodyLattice& lattice = bodies[body];
+    const LatticeFrame own{lattice.spacing, lattice.angle_deg, lattice.origin};
+    return resampling != WallResampling::none && !(own == fluid) && !lattice.irregular;
+  };
+  auto region_of = [&](int body) -> const Region* {
+    return body < static_cast<int>(regions.size()) ? regions[body].get() : nullptr;
+  };
+  // Each real point's nodes: those of its cell in its body's region, then (region mode) the
+  // region's nodes that no cell holds and that lie nearest to it.
+  std::vector<std::vector<Vec<D>>> nodes_of(solid.owned);
+  std::vector<std::unordered_set<std::uint64_t>> held_by_cells(bodies.size());
+  for (std::size_t i = 0; i < solid.owned; ++i) {
+    const int b = solid.body[i];
+    if (!resampled(b)) continue;
+    nodes_in_cell<D>(solid.reference[i], bodies[b].spacing, rotation<D>(bodies[b].angle_deg), fluid,
+                     fluid_rotation, nodes_of[i]);
+    const Region* region = region_of(b);
+    std::erase_if(nodes_of[i], [&](const Vec<D>& node) {
+      return region && !region->contains(to3<D>(node), D, 1e-9 * fluid.spacing);
+    });
+    if (resampling == WallResampling::region)
+      for (const Vec<D>& node : nodes_of[i]) held_by_cells[b].insert(node_key<D>(node, fluid, fluid_rotation));
+  }
+  if (resampling == WallResampling::region)
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const Region* region = region_of(static_cast<int>(b));
+      if (!region || !resampled(static_cast<int>(b))) continue;
+      LatticeSpec lattice;
+      lattice.dimension = D;
+      lattice.spacing = fluid.spacing;
+      lattice.angle_rad = fluid.angle_deg * std::numbers::pi / 180.0;
+      lattice.origin = fluid.origin;
+      const NearestPoint<D> nearest(solid, static_cast<int>(b), bodies[b].spacing);
+      for (const Vec3& node3 : fill_region(*region, lattice)) {
+        const Vec<D> node = from3<D>(node3);
+        if (held_by_cells[b].count(node_key<D>(node, fluid, fluid_rotation))) continue;
+        const Index parent = nearest(node);
+        if (parent >= 0) nodes_of[parent].push_back(node);
+      }
+    }
+  std::vector<Vec<D>> image_nodes;
   for (std::size_t i = 0; i < solid.size(); ++i) {
     if (i == solid.owned) walls.real_count = walls.size();
-    const BodyLattice& body = bodies[solid.body[i]];
-    const LatticeFrame own{body.spacing, body.angle_deg, body.origin};
+    const int b = solid.body[i];
     const Index p = static_cast<Index>(i);
     // The point is its own wall; so is an irregular body's, which has no cells to sample.
-    if (!resample || own == fluid || body.irregular) {
+    if (!resampled(b)) {
       walls.parent.push_back(p);
       walls.offset.push_back(Vec<D>::Zero());
       walls.volume.push_back(solid.volume[i]);
-      walls.rest.push_back(0.5 * (fluid.spacing + body.spacing));
+      walls.rest.push_back(0.5 * (fluid.spacing + bodies[b].spacing));
       continue;
     }
     walls.resampled = true;
-    nodes_in_cell<D>(solid.reference[i], body.spacing, rotation<D>(body.angle_deg), fluid,
-                     fluid_rotation, nodes);
-    const Region* region = i < solid.owned && solid.body[i] < static_cast<int>(regions.size())
-                               ? regions[solid.body[i]].get()
-                               : nullptr;
-    for (const Vec<D>& node : nodes) {
-      if (region && !region->contains(to3<D>(node), D, 1e-9 * fluid.spacing)) continue;
+    if (i >= solid.owned)
+      nodes_in_cell<D>(solid.reference[i], bodies[b].spacing, rotation<D>(bodies[b].angle_deg), fluid,
+                       fluid_rotation, image_nodes);
+    for (const Vec<D>& node : i < solid.owned ? nodes_of[i] : image_nodes) {
       walls.parent.push_back(p);
       walls.offset.push_back(node - solid.reference[i]);
       walls.volume.push_back(fluid_volume);
@@ -100,9 +198,9 @@ WallSamples<D> sample_walls(const PointStore<D>& solid, const std::vector<BodyLa
 
 template WallSamples<2> sample_walls<2>(const PointStore<2>&, const std::vector<BodyLattice>&,
                                         const std::vector<RegionPtr>&, const LatticeFrame&, double,
-                                        bool);
+                                        WallResampling);
 template WallSamples<3> sample_walls<3>(const PointStore<3>&, const std::vector<BodyLattice>&,
                                         const std::vector<RegionPtr>&, const LatticeFrame&, double,
-                                        bool);
+                                        WallResampling);
 
 }  // namespace perifrac

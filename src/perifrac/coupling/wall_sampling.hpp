@@ -6,8 +6,11 @@
 // each of the fluid's cell volume, moving rigidly with the point whose cell holds it and
 // handing it its reaction. The fluid next to such a wall then sees the lattice it would see
 // next to a wall of its own spacing (the hydrostatic tank with walls at 1.5 dx: pressure
-// error 0.07 using the solid's points directly, 0.004 on one lattice). Without `resample`
-// every solid point is a wall with its own volume (coupling.wall_sampling: solid_points).
+// error 0.07 using the solid's points directly, 0.004 on one lattice). With `region` the
+// samples also fill the nodes of the body's region that no point's cell holds (where a
+// curved surface cuts the cells: a borehole wall), each moving with the nearest point of
+// the body, so the wall the fluid sees is the region's surface, not the cells' staircase.
+// With `none` every solid point is a wall with its own volume (wall_sampling: solid_points).
 #include <cstdint>
 #include <vector>
 
@@ -24,6 +27,8 @@ struct LatticeFrame {
   Vec3 origin = Vec3::Zero();
   bool operator==(const LatticeFrame&) const = default;
 };
+
+enum class WallResampling { none, cells, region };
 
 template <int D>
 struct WallSamples {
@@ -42,9 +47,11 @@ struct WallSamples {
 // also lie in its body's region: where the body's surface does not follow its cells (a
 // curved borehole wall), a cell reaches beyond the region, and a sample there could sit on
 // a fluid point (an image's samples are not filtered: its region is the mirror image's).
+// `region` adds, to the real points, the region's nodes that no cell holds (images keep
+// their cells' samples).
 template <int D>
 WallSamples<D> sample_walls(const PointStore<D>& solid, const std::vector<BodyLattice>& bodies,
                             const std::vector<RegionPtr>& regions, const LatticeFrame& fluid,
-                            double thickness, bool resample);
+                            double thickness, WallResampling resampling);
 
 }  // namespace perifrac

@@ -209,6 +209,15 @@ std::size_t FluidInflow<D>::apply(FluidPoints<D>& points, std::vector<int>& flui
 }
 
 template <int D>
+void FluidInflow<D>::hold(FluidPoints<D>& points, double dt) {
+  for (std::size_t i = 0; i < points.size() && i < owner_.size(); ++i)
+    if (owner_[i] >= 0) {
+      points.position[i] -= dt * points.velocity[i];
+      points.velocity[i] = Vec<D>::Zero();
+    }
+}
+
+template <int D>
 double FluidInflow<D>::reservoir_now(const Inlet& inlet) {
   if (!inlet.reservoir_pressure) return 0;
   const double ramp = inlet.ramp_time > 0 ? std::min(1.0, inlet.elapsed / inlet.ramp_time) : 1.0;

@@ -59,6 +59,9 @@ class FluidInflow {
   // updates which points are prescribed, and appends the new slabs (fluid_of_point is
   // extended). Returns the number of points appended.
   std::size_t apply(FluidPoints<D>& points, std::vector<int>& fluid_of_point, double dt);
+  // Instead of apply() while the inflows wait (a drained in-situ phase): the prescribed
+  // points stay where they were before this step's drift, at rest; nothing travels.
+  void hold(FluidPoints<D>& points, double dt);
 
   // The reservoir's pressure now (ramped); 0 for a piston or a rate source.
   static double reservoir_now(const Inlet& inlet);

@@ -118,6 +118,7 @@ FluidSystem<D>::FluidSystem(const FluidSetup& setup, std::int64_t id_offset)
   }
   points_.update_volumes();
   initial_position_ = points_.position;
+  initial_density_ = points_.density;
   fields_.resize(points_.size());
   inflow_.setup(setup, material_, points_, fluid_of_point_, cell_volume);  // injection (fluid_inflow.hpp)
 }
@@ -201,6 +202,15 @@ void FluidSystem<D>::apply_inflow(double dt) {
     initial_position_.push_back(points_.position[i]);
   fields_.resize(points_.size());
   list_.invalidate();  // the candidate lists do not know the new points
+}
+
+template <int D>
+void FluidSystem<D>::drain(double dt) {
+  inflow_.hold(points_, dt);
+  const long n = static_cast<long>(std::min(points_.size(), initial_density_.size()));
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) points_.density[i] = initial_density_[i];
+  points_.update_volumes();
 }
 
 // A prescribed point's velocity is the inflow's: the force the fluid puts on it must not

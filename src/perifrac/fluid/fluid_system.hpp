@@ -97,6 +97,9 @@ class FluidSystem {
   template <typename Excluded>
   void shift(double dt, Excluded&& excluded);
   void apply_inflow(double dt);
+  // In a drained in-situ phase: every point back to its initial density (and volume), the
+  // inflows' points at rest where they are (fluid_inflow.hpp, hold).
+  void drain(double dt);
 
   // Throws NumericalError on NaN, a move > dx in one step, or rho/rho0 outside [0.5, 2].
   void check(long step, double time, double dt) const;
@@ -119,6 +122,7 @@ class FluidSystem {
     fields_.for_each_field(under("fields/"));
     f("fluid_of_point", fluid_of_point_);
     f("initial_position", initial_position_);
+    f("initial_density", initial_density_);
     list_.for_each_state(under("families/"));
     inflow_.for_each_state(under("inflow/"));
   }
@@ -136,6 +140,7 @@ class FluidSystem {
   std::vector<int> fluid_of_point_;  // index into the setup's fluids
   std::vector<std::string> names_;   // per fluid
   std::vector<Vec<D>> initial_position_;
+  std::vector<double> initial_density_;  // of the points present at the start (drain)
   FluidInflow<D> inflow_;
 };
 

@@ -16,6 +16,7 @@ void read_in_situ(const CaseContext& ctx, const MapView& root, CaseSpec& spec) {
   read_field(ctx, m, params, "steps", s);
   read_field(ctx, m, params, "damping", s);
   read_field(ctx, m, params, "fracture_reference", s);
+  read_field(ctx, m, params, "fluid", s);
   if (spec.time.solver == SolverKind::static_relaxation)
     ctx.fail(section->key, section->path,
              "in_situ applies to the dynamic solver (a static solve has no phases: it solves "
@@ -32,6 +33,7 @@ std::string in_situ_yaml(const CaseSpec& spec) {
   else
     out += "  # damping: (not set: the case's damping)\n";
   out += "  " + field_line(in_situ_params(), "fracture_reference", s) + "\n";
+  out += "  " + field_line(in_situ_params(), "fluid", s) + "\n";
   return out;
 }
 

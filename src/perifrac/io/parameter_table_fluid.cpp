@@ -166,8 +166,9 @@ const Section<CouplingSpec>& coupling_params() {
            .access = enum_choice<&C::wall_sampling>(),
            .bounds = {},
            .doc = "a solid at another spacing than the fluid: fluid_lattice (walls sampled on "
-                  "the fluid's lattice) or solid_points (its own points, with their volumes)",
-           .choices = "fluid_lattice|solid_points", .choice_noun = "wall sampling"},
+                  "the fluid's lattice over the body's region), fluid_lattice_cells (the same "
+                  "samples in its points' cells only) or solid_points (its own points)",
+           .choices = "fluid_lattice|solid_points|fluid_lattice_cells", .choice_noun = "wall sampling"},
           {.key = "crack_flow", .type = T::choice,
            .access = enum_choice<&C::crack_flow>(),
            .bounds = {},

@@ -54,6 +54,10 @@ const Section<InSituSpec>& in_situ_params() {
            .doc = "in_situ: s_c counts from each bond's tensile stretch at the phase's end; "
                   "undeformed: from the unstressed lattice (breaking only deferred)",
            .choices = "in_situ|undeformed", .choice_noun = "fracture reference"},
+          {.key = "fluid", .type = T::choice, .access = enum_choice<&S::fluid>(), .bounds = {},
+           .doc = "sealed: the fluid's points evolve during the phase; drained: each keeps its "
+                  "initial density and the inflows wait until the phase ends",
+           .choices = "sealed|drained", .choice_noun = "in-situ fluid"},
       }};
   return s;
 }

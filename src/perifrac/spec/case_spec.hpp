@@ -256,8 +256,9 @@ struct CouplingSpec {
   // point lies within dx/2 of them (docs/coupling.md, "Symmetry planes").
   bool mirror_walls = true;
   // A solid body on another lattice than the fluid's (issue 18): seen through wall samples
-  // on the fluid's lattice (coupling/wall_sampling.hpp), or through its own points.
-  enum class WallSampling { fluid_lattice, solid_points };
+  // on the fluid's lattice filling its region (coupling/wall_sampling.hpp), the same
+  // samples of its points' cells only (the staircase of a curved surface), or its points.
+  enum class WallSampling { fluid_lattice, solid_points, fluid_lattice_cells };
   WallSampling wall_sampling = WallSampling::fluid_lattice;
   // Crack flow (docs/coupling.md, "Crack flow"): none keeps the paper's method (the fluid's
   // points are the only fluid); lubrication carries fluid in the cracks on the crack cells of

@@ -19,12 +19,18 @@ struct InSituSpec {
   // undeformed: from the unstressed lattice (the paper's criterion), breaking only deferred.
   enum class FractureReference { in_situ, undeformed };
   FractureReference fracture_reference = FractureReference::in_situ;
+  // The fluid's points during the phase. sealed: they evolve (a confinement that squeezes a
+  // closed borehole pressurises it); drained: each keeps its initial density (the borehole
+  // open to the pump while the rock is confined) and the inflows wait for the phase's end.
+  enum class Fluid { sealed, drained };
+  Fluid fluid = Fluid::sealed;
   SourceRef source;
 
   bool enabled() const { return steps > 0; }
   // Whether the force evaluation of `step` belongs to the phase: steps 0 to N (the state
   // after step N is the in-situ state; breaking and injection start with step N + 1).
   bool holds(long step) const { return enabled() && step <= steps; }
+  bool drains_fluid(long step) const { return holds(step) && fluid == Fluid::drained; }
   bool measures_from_in_situ() const {
     return enabled() && fracture_reference == FractureReference::in_situ;
   }
