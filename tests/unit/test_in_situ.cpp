@@ -99,6 +99,7 @@ TEST(InSitu, CheckAndSummaryReportThePhase) {
   EXPECT_EQ(s["in_situ"].value("steps", 0L), 1000);
   EXPECT_DOUBLE_EQ(s["in_situ"].value("damping", 0.0), 20000.0);
   EXPECT_EQ(s["in_situ"].value("fracture_reference", ""), "in_situ");
+  EXPECT_EQ(s["in_situ"].value("fluid", ""), "sealed");
   EXPECT_TRUE(contains(slurp(dir / "out" / "case.resolved.yaml"), "fracture_reference: in_situ"));
 }
 

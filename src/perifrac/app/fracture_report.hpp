@@ -48,10 +48,13 @@ inline nlohmann::json fracture_json(const std::vector<MaterialLaw>& laws) {
 inline std::string in_situ_description(const InSituSpec& in_situ, double dt, double case_damping) {
   if (!in_situ.enabled()) return "";
   return fmt::format("in situ: steps 0-{} (to t = {:.6g} s) without bond breaking, damping {:.6g} 1/s; "
-                     "then the criterion counts from {}",
+                     "then the criterion counts from {}{}",
                      in_situ.steps, static_cast<double>(in_situ.steps) * dt, in_situ.damping.value_or(case_damping),
                      in_situ.measures_from_in_situ() ? "each bond's tensile stretch then (fracture_reference: in_situ)"
-                                                     : "the unstressed lattice (fracture_reference: undeformed)");
+                                                     : "the unstressed lattice (fracture_reference: undeformed)",
+                     in_situ.fluid == InSituSpec::Fluid::drained
+                         ? "; the fluid drained (at its initial density) and the inflows waiting until then"
+                         : "");
 }
 
 // The set-up lines of the run log: the criterion of each breakable material, the phase.
@@ -69,7 +72,8 @@ inline nlohmann::json in_situ_json(const InSituSpec& in_situ, double dt, double 
   return {{"steps", in_situ.steps},
           {"end_time", static_cast<double>(in_situ.steps) * dt},
           {"damping", in_situ.damping.value_or(case_damping)},
-          {"fracture_reference", in_situ.measures_from_in_situ() ? "in_situ" : "undeformed"}};
+          {"fracture_reference", in_situ.measures_from_in_situ() ? "in_situ" : "undeformed"},
+          {"fluid", in_situ.fluid == InSituSpec::Fluid::drained ? "drained" : "sealed"}};
 }
 
 }  // namespace perifrac
