@@ -81,7 +81,7 @@ fluids:
 coupling: {wall_model: paper, slip: free_slip, mirror_walls: false, wall_sampling: solid_points,
            crack_flow: lubrication, crack_feed: points, crack_inlet: [0.5, 0.5]}
 contact: {distance: 0.8, stiffness: 20, self_contact: true, skin: 0.25}
-in_situ: {steps: 400, damping: 2e4, fracture_reference: undeformed}
+in_situ: {steps: 400, damping: 2e4, fracture_reference: undeformed, fluid: drained}
 time: {steps: 1e4, dt: 1e-7, safety_factor: 0.6}
 output: {frame_every: 100, series_every: 10, fields: [damage, velocity], checkpoint_every: 500,
         checkpoint_wall_seconds: 1800.5}
