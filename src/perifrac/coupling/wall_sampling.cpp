@@ -2,10 +2,11 @@
 
 #include <cmath>
 #include <numbers>
-#include <unordered_map>
+#include <optional>
 #include <unordered_set>
 
 #include "perifrac/geometry/lattice.hpp"
+#include "perifrac/neighbors/cell_grid.hpp"
 
 namespace perifrac {
 
@@ -73,48 +74,38 @@ std::uint64_t node_key(const Vec<D>& node, const LatticeFrame& fluid, const Mat<
   return key;
 }
 
-// The real points of one body bucketed by cells of its spacing, to find a node's nearest.
+// The real points of one body on a CellGrid, to find a region node's nearest.
 template <int D>
 class NearestPoint {
  public:
-  NearestPoint(const PointStore<D>& solid, int body, double spacing) : solid_(solid), h_(spacing) {
+  NearestPoint(const PointStore<D>& solid, int body, double spacing) : reach_(2 * spacing) {
     for (std::size_t i = 0; i < solid.owned; ++i)
-      if (solid.body[i] == body) cells_[cell_key(solid.reference[i], nullptr)].push_back(static_cast<Index>(i));
+      if (solid.body[i] == body) {
+        index_.push_back(static_cast<Index>(i));
+        reference_.push_back(solid.reference[i]);
+      }
+    if (!reference_.empty()) grid_.emplace(reference_, reach_);
   }
-  // The body's nearest point within two spacings (the lower index on a tie), or -1.
+  // The body's nearest point closer than two spacings (the lower index on a tie), or -1.
   Index operator()(const Vec<D>& x) const {
     Index best = -1;
-    double best_d2 = 4.0 * h_ * h_;
-    const int reach = 2;
-    for (int c = 0; c < static_cast<int>(std::pow(2 * reach + 1, D)); ++c) {
-      long shift[3] = {0, 0, 0};
-      for (int d = 0, rest = c; d < D; ++d, rest /= 2 * reach + 1) shift[d] = rest % (2 * reach + 1) - reach;
-      const auto found = cells_.find(cell_key(x, shift));
-      if (found == cells_.end()) continue;
-      for (const Index i : found->second) {
-        const double d2 = (solid_.reference[i] - x).squaredNorm();
-        if (d2 < best_d2 || (d2 == best_d2 && i < best)) {
-          best_d2 = d2;
-          best = i;
-        }
+    if (!grid_) return best;
+    double best_d2 = reach_ * reach_;
+    grid_->for_each_within(x, reach_, [&](Index k) {
+      const double d2 = (reference_[k] - x).squaredNorm();
+      if (d2 < best_d2 || (d2 == best_d2 && best >= 0 && index_[k] < best)) {
+        best_d2 = d2;
+        best = index_[k];
       }
-    }
+    });
     return best;
   }
 
  private:
-  std::uint64_t cell_key(const Vec<D>& x, const long* shift) const {
-    std::uint64_t key = 0;
-    for (int d = 0; d < D; ++d) {
-      const long k = static_cast<long>(std::floor(x[d] / h_)) + (shift ? shift[d] : 0L) + (1L << 20);
-      key |= (static_cast<std::uint64_t>(k) & ((1ULL << 21) - 1)) << (21 * d);
-    }
-    return key;
-  }
-
-  const PointStore<D>& solid_;
-  double h_;
-  std::unordered_map<std::uint64_t, std::vector<Index>> cells_;
+  double reach_;
+  std::vector<Index> index_;      // solid index of each of the body's points
+  std::vector<Vec<D>> reference_;  // their reference positions (the grid's points)
+  std::optional<CellGrid<D>> grid_;
 };
 
 }  // namespace
