@@ -8,6 +8,8 @@
 #include <string>
 
 #include "perifrac/app/simulation.hpp"
+#include "perifrac/coupling/crack_mouths.hpp"
+#include "perifrac/fluid/equation_of_state.hpp"
 #include "perifrac/io/case_reader.hpp"
 
 namespace perifrac {
@@ -91,6 +93,40 @@ TEST(CrackFeedPoints, TheBufferDoesNotFeed) {
     ASSERT_EQ(crack->mouth_cells(), 0u) << "step " << s;
   }
   EXPECT_EQ(crack->stored_mass(), 0.0);
+}
+
+// CrackMouths alone: two feeders next to a mouth, one near empty (its density just above
+// rho(p = 0)), one at 10 MPa. The mouth takes in proportion to what each holds above
+// rho(p = 0), so the near-empty one does not go into tension while the other still has
+// fluid to give; the mass taken is exactly the mass asked. Feeders at or below p = 0 hold
+// no mouth.
+TEST(CrackMouths, TakeFromEachFeederInProportionToWhatItCanGive) {
+  FluidMaterial water;
+  water.rho0 = 1000;
+  water.c0 = 600;
+  FluidPoints<2> points;
+  points.resize(2);
+  const double rho_full = tait_density(water, 10e6), rho_low = tait_density(water, 1e4);
+  points.position = {Vec<2>(0.0, 0.0), Vec<2>(0.004, 0.0)};
+  points.density = {rho_low, rho_full};
+  points.volume = {1.6e-5, 1.6e-5};
+  points.mass = {rho_low * 1.6e-5, rho_full * 1.6e-5};
+  for (auto& f : points.flags) f = 0;
+  const CrackMouths<2> mouths(points, water, 0.006);
+  const Vec<2> at(0.002, 0.0);
+  ASSERT_TRUE(mouths.pressure(at).has_value());
+  const double excess_low = points.mass[0] - water.rho0 * 1.6e-5;
+  const double excess_full = points.mass[1] - water.rho0 * 1.6e-5;
+  const double asked = 0.5 * (excess_low + excess_full);
+  const double before = points.mass[0] + points.mass[1];
+  mouths.take(points, at, asked);
+  EXPECT_NEAR(points.mass[0] + points.mass[1], before - asked, 1e-15 * before);
+  EXPECT_NEAR(points.mass[0] - water.rho0 * 1.6e-5, 0.5 * excess_low, 1e-12 * before);
+  EXPECT_GT(tait_pressure(water, points.density[0]), 0.0);  // equal shares: in tension
+  // Both at p <= 0: nothing to give, no mouth.
+  points.density = {water.rho0, 0.999 * water.rho0};
+  const CrackMouths<2> dry(points, water, 0.006);
+  EXPECT_FALSE(dry.pressure(at).has_value());
 }
 
 }  // namespace

@@ -29,15 +29,31 @@ std::optional<double> CrackMouths<D>::pressure(const Vec<D>& at) const {
     ++count;
   });
   if (count == 0) return std::nullopt;
-  return std::max(0.0, sum / static_cast<double>(count));
+  const double mean = sum / static_cast<double>(count);
+  if (!(mean > 0)) return std::nullopt;
+  return mean;
 }
 
 template <int D>
 void CrackMouths<D>::take(FluidPoints<D>& points, const Vec<D>& at, double mass) const {
   std::vector<Index> feeders;
   for_each_feeder(at, [&](Index i) { feeders.push_back(i); });
-  const double share = mass / static_cast<double>(feeders.size());
-  for (const Index i : feeders) {
+  // A mouth takes from each feeder in proportion to what it holds above the density of
+  // p = p_b (its share of the fluid it can give without going into tension), so a feeder
+  // nearer empty gives less and the points' densities stay level; it gives back in
+  // proportion to volume. Equal shares drained the one point at a well's bottom below
+  // 0.5 rho0 while its neighbours still held pressure (a pressure-controlled well).
+  const double rho_free = tait_density(material_, material_.p_b);
+  std::vector<double> weight(feeders.size());
+  double total = 0;
+  for (std::size_t k = 0; k < feeders.size(); ++k) {
+    const Index i = feeders[k];
+    weight[k] = mass > 0 ? std::max(0.0, points.mass[i] - rho_free * points.volume[i]) : points.volume[i];
+    total += weight[k];
+  }
+  for (std::size_t k = 0; k < feeders.size(); ++k) {
+    const Index i = feeders[k];
+    const double share = total > 0 ? mass * weight[k] / total : mass / static_cast<double>(feeders.size());
     points.mass[i] -= share;
     points.density[i] = points.mass[i] / points.volume[i];
   }

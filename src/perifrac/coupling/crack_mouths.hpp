@@ -1,10 +1,12 @@
 #pragma once
 // Where the fluid's points meet the crack flow (coupling.crack_feed: points; docs/coupling.md,
 // "Crack flow fed by the fluid's points"). A crack cell whose current midpoint lies within
-// `radius` of free fluid points is a mouth: the crack flow holds it at their mean pressure
-// (above p_b, not below 0: a cavity holds no tension), and the mass the held cell delivers
-// into the crack is taken from those same points, at their volume (their density falls by
-// the mass over their volume), so points + crack conserve the fluid's mass exactly.
+// `radius` of free fluid points whose mean pressure is above p_b is a mouth: the crack flow
+// holds it at that pressure (points at or below p_b have nothing to give: no mouth, the cell
+// is a free one), and the mass the held cell delivers into the crack is taken from those
+// same points, each in proportion to what it holds above rho(p_b), at its volume (its
+// density falls by its share over its volume), so points + crack conserve the fluid's mass
+// exactly.
 // Held fluid points (hold_pressure) are reservoirs of fixed density, and an inflow's buffer a
 // piston of one state: they do not feed (the free points downstream of a buffer do).
 #include <optional>
@@ -23,10 +25,12 @@ class CrackMouths {
   // must be to a point for the point to feed it [m].
   CrackMouths(const FluidPoints<D>& points, const FluidMaterial& material, double radius);
 
-  // The mean pressure of the free points within radius of `at`; nothing if none.
+  // The mean pressure above p_b of the free points within radius of `at`; nothing if there
+  // are none or it is not above 0.
   std::optional<double> pressure(const Vec<D>& at) const;
-  // Takes `mass` [kg] (negative: gives) from the free points within radius of `at`, shared
-  // equally, each at its volume (at a mouth, pressure() found them: the same points).
+  // Takes `mass` [kg] from the free points within radius of `at`, each in proportion to its
+  // mass above rho(p_b) V (negative: gives, in proportion to volume), each at its volume (at a
+  // mouth, pressure() found them: the same points).
   void take(FluidPoints<D>& points, const Vec<D>& at, double mass) const;
 
  private:
