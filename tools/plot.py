@@ -153,8 +153,13 @@ def plot_frame(pvd: Path, out: Path, index: int | None) -> Path:
             ax.scatter(pts[r, 0], pts[r, 1], c="0.6", s=s, marker="s", linewidths=0)
             m &= ~rigid
         if m.any():
-            sc = ax.scatter(pts[m, 0], pts[m, 1], c=values[m], s=s, cmap=cmap, linewidths=0, **kw)
-            fig.colorbar(sc, ax=ax, label=f"solid: {label}", shrink=0.85)
+            shown = values[m]
+            if np.isnan(shown).all():  # e.g. crack fluid elsewhere than the slice drawn
+                ax.scatter(pts[m, 0], pts[m, 1], c="0.85", s=s, linewidths=0)
+                ax.set_title(f"{label}: none in this slice", fontsize=9)
+            else:
+                sc = ax.scatter(pts[m, 0], pts[m, 1], c=shown, s=s, cmap=cmap, linewidths=0, **kw)
+                fig.colorbar(sc, ax=ax, label=f"solid: {label}", shrink=0.85)
         if fluid is not None:
             p = fluid.fields["pressure"][fmask]
             norm = None
