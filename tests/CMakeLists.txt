@@ -115,6 +115,26 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_restart.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/sneddon_crack.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart_static
                    400 200 3:2 3:1 1:2 -- --unset apertures --set time.tolerance=1e-12)
+  # Contact between bodies (contact/contact_ghosts: each rank's ghosts of its own, gathered
+  # at every list build): two blocks thrown at each other with Zoltan's first cut in the gap
+  # between them, so that every pair in contact joins two ranks (without the ghosts the
+  # hash differs at 2 and 4 ranks); the disk thrown at a block of validation/contact_impact;
+  # and a checkpoint written during the contact at one rank count, continued at another.
+  set(contact_across ${CMAKE_CURRENT_SOURCE_DIR}/mpi/cases/contact_across_ranks.yaml)
+  add_test(NAME mpi_identity_contact_across_ranks
+           COMMAND /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac> ${contact_across}
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_contact_across 2,3,4)
+  add_test(NAME mpi_identity_contact_impact
+           COMMAND /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac>
+                   ${CMAKE_SOURCE_DIR}/validation/contact_impact/case.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_contact_impact 2,3,4)
+  add_test(NAME mpi_checkpoint_contact
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_restart.py $<TARGET_FILE:perifrac>
+                   ${contact_across} ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart_contact 130 40 3:2 1:4 2:1)
+  add_test(NAME mpi_refuses_self_contact
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_refusal.py $<TARGET_FILE:perifrac>
+                   ${contact_across} ${CMAKE_CURRENT_BINARY_DIR}/mpi_refusal_self_contact contact.self_contact
+                   --set contact.self_contact=true)
   add_test(NAME mpi_overwrite_removes_pieces
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_overwrite.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/plate_tension.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_overwrite)
@@ -128,5 +148,7 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
                        mpi_checkpoint_other_rank_count mpi_checkpoint_bilinear_law
                        mpi_identity_sneddon_static mpi_checkpoint_static_mirrors
                        mpi_overwrite_removes_pieces mpi_errors_collective
+                       mpi_identity_contact_across_ranks mpi_identity_contact_impact
+                       mpi_checkpoint_contact mpi_refuses_self_contact
                        PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 600)  # a deadlock fails, not hangs
 endif()

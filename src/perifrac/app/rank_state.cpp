@@ -99,8 +99,11 @@ bool is_point_array(const std::string& name) { return name.rfind("solid/points/"
 // Arrays with one entry per bond half, in the families' order (flags, peak and in-situ
 // stretch; the in-situ stretches empty until the phase ends).
 bool is_bond_array(const std::string& name) { return name.rfind("solid/bonds/", 0) == 0; }
-// Arrays of the owned points alone (empty until the relaxation's first iteration).
-bool is_owned_array(const std::string& name) { return name.rfind("relaxation/", 0) == 0; }
+// Arrays of the owned points alone (the relaxation's, empty until its first iteration; the
+// contact list's build positions, empty until its first build).
+bool is_owned_array(const std::string& name) {
+  return name.rfind("relaxation/", 0) == 0 || name == "contact/list/built_at";
+}
 
 template <int D>
 class GatheringVisitor final : public StateVisitor<D> {

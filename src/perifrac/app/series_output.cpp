@@ -1,6 +1,9 @@
 // The time series of a run (series_output.hpp): columns, probes and rows.
 #include "perifrac/app/series_output.hpp"
 
+#include "perifrac/comm/communicator.hpp"
+#include "perifrac/core/exact_sum.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -114,13 +117,21 @@ void SeriesOutput<D>::declare_columns() {
     for (const auto& body : sim.body_summaries())
       for (int d = 0; d < D; ++d) names.push_back(fmt::format("{}_momentum_{}", body.name, kAxes[d]));
     add_group(std::move(names), [&sim](const RowState&, std::vector<double>& row) {
+      // Exact sums over every rank's real points (rigid ones stand still): the same row for
+      // any number of ranks. [0]: all bodies, then one per body, D components each.
       const auto& p = sim.points();
-      std::vector<Vec<D>> momentum(sim.body_summaries().size() + 1, Vec<D>::Zero());
-      for (std::size_t i = 0; i < sim.real_points(); ++i)  // real points; rigid ones stand still
-        momentum[1 + p.body[i]] += (p.density[i] * p.volume[i]) * p.velocity[i];
-      for (std::size_t b = 1; b < momentum.size(); ++b) momentum[0] += momentum[b];
-      for (const auto& m : momentum)
-        for (int d = 0; d < D; ++d) row.push_back(m[d]);
+      const std::size_t groups = sim.body_summaries().size() + 1;
+      std::vector<ExactSum> momentum(groups * D);
+      for (std::size_t i = 0; i < sim.real_points(); ++i)
+        for (int d = 0; d < D; ++d) {
+          const double term = (p.density[i] * p.volume[i]) * p.velocity[i][d];
+          momentum[d].add(term);
+          momentum[(1 + static_cast<std::size_t>(p.body[i])) * D + d].add(term);
+        }
+      for (ExactSum& sum : momentum) {
+        Communicator::world().sum(sum);
+        row.push_back(sum.value());
+      }
     });
   }
   if (const auto* crack = sim.crack_flow())

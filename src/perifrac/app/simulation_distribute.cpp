@@ -25,7 +25,9 @@ void refuse_undistributed_features(const CaseSpec& spec, int ranks) {
                                  what, ranks));
   };
   if (!spec.fluids.empty()) refuse("fluids", "a fluid");
-  if (spec.contact.enabled) refuse("contact", "contact");
+  // Contact between bodies runs distributed (contact/contact_ghosts); self-contact reads
+  // the intact flag of a bond whose lower end may be another rank's.
+  if (spec.contact.enabled && spec.contact.self_contact) refuse("contact.self_contact", "self-contact");
   if (spec.coupling.crack_flow == CouplingSpec::CrackFlow::lubrication)
     refuse("coupling.crack_flow", "the crack flow");
   if (!spec.apertures.empty()) refuse("apertures", "an aperture profile");
@@ -64,6 +66,7 @@ void Simulation<D>::distribute() {
   boundaries_.keep_owned(share.local_of_whole, share.owned);
   keep_share(points_, bonds_, share);
   keep_share(precrack_cut_, share);
+  if (contact_) contact_->use_owned_points(points_);  // its ghosts come at each list build
   serial_index_ = share.whole_of_local;
   halo_points_sent_ = share.halo.sent_points();
   // Ghost velocities are read by the mirror images only (a distributed run has no fluid).

@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include "perifrac/comm/communicator.hpp"
+#include "perifrac/contact/contact_ghosts.hpp"
 #include "perifrac/core/types.hpp"
 #include "perifrac/model/point_store.hpp"
 #include "perifrac/neighbors/bond_family.hpp"
@@ -56,50 +58,77 @@ inline double contact_pair_scalar(double k_ij, double distance, double horizon, 
   return k_ij * (distance - r) / (horizon * r);
 }
 
-// Candidate pairs of the member points (CSR over members, partners as point indices).
+// Candidate pairs of the member points (CSR over members). A row's partners are
+// candidates: the members [0, members) and then, in a distributed run, the ghosts other
+// ranks sent at the last build (contact_ghosts.hpp); each row sorted by the partners'
+// global ids, so that the forces sum the same pairs in the same order at any rank count.
 template <int D>
 class ContactVerletList {
  public:
   ContactVerletList(const ContactParameters& params, std::vector<Index> members);
 
-  // True if never built or some member moved more than skin / 2 since the last build.
+  // True if never built or some member of this rank moved more than skin / 2 since the
+  // last build (ContactForces asks every rank: one rebuilds, all do).
   bool needs_rebuild(const PointStore<D>& points) const;
-  // All pairs of members within d + skin that may touch: different bodies, or (self-contact)
-  // one body; never two rigid points. Same-body pairs record their bond (below).
-  void rebuild(const PointStore<D>& points, const BondFamilies& bonds);
-  // Rebuilds if needed; returns true if it did.
-  bool update(const PointStore<D>& points, const BondFamilies& bonds);
+  // Collective. All pairs of candidates within d + skin that may touch: different bodies,
+  // or (self-contact) one body; never two rigid points. Same-body pairs record their bond.
+  void rebuild(const PointStore<D>& points, const BondFamilies& bonds, const Communicator& comm);
+  // Collective. The candidates' current positions (members from the store, ghosts from
+  // their owners).
+  void refresh(const PointStore<D>& points, const Communicator& comm);
+  // Collective. Rebuilds if some rank needs to (returns true), refreshes otherwise.
+  bool update(const PointStore<D>& points, const BondFamilies& bonds,
+              const Communicator& comm = Communicator::world());
+  // The owned points [0, points.owned) become the members (after a distributed run's
+  // set-up renumbered the store); the list is to be built.
+  void use_owned_points(const PointStore<D>& points);
 
   const std::vector<Index>& members() const { return members_; }
-  // Row m (member m) is [offset[m], offset[m+1]) of partner() and bond().
+  // Row m (member m) is [offset[m], offset[m+1]) of partner() and bond(); partners are
+  // candidate indices (a member's index m, or members().size() + its ghost's index).
   const std::vector<std::int64_t>& offset() const { return offset_; }
   const std::vector<Index>& partner() const { return partner_; }
   // Index of the bond half of the pair in the family of its lower-index point, or -1 if
   // the two points were never bonded (different bodies, a precrack between them). Both
   // rows of a pair hold the same index, so both see the same intact byte.
   const std::vector<std::int64_t>& bond() const { return bond_; }
+  // The candidates' data: current positions (of the last refresh or build), volumes,
+  // laws, flags; and whether candidate a comes after b in the (global id, index) order,
+  // which counts each pair once whichever rank holds its rows.
+  const std::vector<Vec<D>>& position() const { return position_; }
+  const std::vector<double>& volume() const { return volume_; }
+  const std::vector<std::int32_t>& material() const { return material_; }
+  bool after(Index a, Index b) const { return id_[a] != id_[b] ? id_[a] > id_[b] : a > b; }
   long builds() const { return builds_; }
-  std::size_t pairs() const { return partner_.size() / 2; }
+  std::size_t pairs() const { return pairs_; }  // every rank's candidate pairs, each once
+  std::size_t ghosts() const { return ghosts_.size(); }
   std::size_t bytes() const;
 
-  // Checkpoints: the positions of the last build, f(name, value); restored() finds the same
-  // pairs again from them.
+  // Checkpoints: the members' positions of the last build (an array of the owned points),
+  // f(name, value); restored() finds the same pairs again from them.
   template <typename F>
   void for_each_state(F&& f) {
     f("built_at", built_at_);
     f("builds", builds_);
   }
-  void restored(const PointStore<D>& points, const BondFamilies& bonds);
+  void restored(const PointStore<D>& points, const BondFamilies& bonds, const Communicator& comm);
 
  private:
-  // The pairs within d + skin of the positions built_at_.
-  void find_pairs(const PointStore<D>& points, const BondFamilies& bonds);
+  // The candidates (members, then ghosts) and the pairs within d + skin of their build
+  // positions. Collective through the pair count.
+  void find_pairs(const PointStore<D>& points, const BondFamilies& bonds, const Communicator& comm);
   ContactParameters params_;
   std::vector<Index> members_;
   std::vector<Vec<D>> built_at_;  // member positions at the last build
+  ContactGhosts<D> ghosts_;
+  std::vector<std::int64_t> id_;  // per candidate: global id
+  std::vector<Vec<D>> position_;
+  std::vector<double> volume_;
+  std::vector<std::int32_t> material_;
   std::vector<std::int64_t> offset_;
   std::vector<Index> partner_;
   std::vector<std::int64_t> bond_;
+  std::size_t pairs_ = 0;
   long builds_ = 0;
 };
 
@@ -116,10 +145,14 @@ class ContactForces {
   // here from the laws (the widest d; the list searches d + skin).
   ContactForces(ContactParameters params, std::vector<ContactLaw> laws, const PointStore<D>& points);
 
-  // Brings the list up to date and adds the contact force density to points.internal_force.
+  // Collective. Brings the list up to date (rebuilt on every rank when some rank's member
+  // moved too far) and adds the contact force density to points.internal_force.
   void add_forces(PointStore<D>& points, const BondFamilies& bonds);
-  // Sum over pairs within d of U_ij [J] (at the current positions, the current list).
+  // Collective. Sum over pairs within d of U_ij [J] (at the positions of the last
+  // add_forces, the current list; every rank's pairs, exactly: the same for any ranks).
   double energy(const PointStore<D>& points, const BondFamilies& bonds) const;
+  // After a distributed run's set-up renumbered the store: the owned points are the members.
+  void use_owned_points(const PointStore<D>& points) { list_.use_owned_points(points); }
   // Adds the stable-step bound of the contact stiffness to S_i = sum_j C_ij V_j: 2^D partners
   // (the most that fit within d < spacing of a point without interpenetration) of
   // stiffness k_ij / delta_ij, for every member that moves, with V the larger of the two
@@ -144,7 +177,9 @@ class ContactForces {
     f("min_distance_seen", min_seen_);
     f("max_pairs_seen", max_pairs_);
   }
-  void restored(const PointStore<D>& points, const BondFamilies& bonds) { list_.restored(points, bonds); }
+  void restored(const PointStore<D>& points, const BondFamilies& bonds) {
+    list_.restored(points, bonds, Communicator::world());
+  }
 
  private:
   ContactParameters params_;
