@@ -135,6 +135,16 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_refusal.py $<TARGET_FILE:perifrac>
                    ${contact_across} ${CMAKE_CURRENT_BINARY_DIR}/mpi_refusal_self_contact contact.self_contact
                    --set contact.self_contact=true)
+  # The crack flow (coupling/crack_faces: the cells' ends gathered to every rank, the same
+  # crack flow solved on each): validation/kgd's judged case at CI size (dx = 2 mm) to 3.5 ms,
+  # the breakdown and the first millimetres of growth along the 2-rank cut at x = 0.1 m;
+  # and its checkpoints across rank counts (examples/kgd_crack_flow.yaml, 4 mm).
+  add_test(NAME mpi_identity_kgd_crack_flow
+           COMMAND sh -c "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/kgd_case.py ${CMAKE_CURRENT_BINARY_DIR}/mpi_kgd_ci.yaml && /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac> ${CMAKE_CURRENT_BINARY_DIR}/mpi_kgd_ci.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_kgd 2,3,4 --set time.steps=3500")
+  add_test(NAME mpi_checkpoint_crack_flow
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_restart.py $<TARGET_FILE:perifrac>
+                   ${CMAKE_SOURCE_DIR}/examples/kgd_crack_flow.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart_crack_flow
+                   7000 5000 3:2 1:3)
   add_test(NAME mpi_overwrite_removes_pieces
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_overwrite.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/plate_tension.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_overwrite)
@@ -143,12 +153,13 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
                    ${CMAKE_SOURCE_DIR}/examples/plate_tension.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_errors)
   add_test(NAME mpi_refuses_fluid
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_refusal.py $<TARGET_FILE:perifrac>
-                   ${CMAKE_SOURCE_DIR}/examples/dam_break_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_refusal fluids)
+                   ${CMAKE_SOURCE_DIR}/examples/dam_break_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_refusal "fluids[0].region")
   set_tests_properties(mpi_identity_plate_crack mpi_identity_lammps_cube mpi_refuses_fluid
                        mpi_checkpoint_other_rank_count mpi_checkpoint_bilinear_law
                        mpi_identity_sneddon_static mpi_checkpoint_static_mirrors
                        mpi_overwrite_removes_pieces mpi_errors_collective
                        mpi_identity_contact_across_ranks mpi_identity_contact_impact
                        mpi_checkpoint_contact mpi_refuses_self_contact
+                       mpi_identity_kgd_crack_flow mpi_checkpoint_crack_flow
                        PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 600)  # a deadlock fails, not hangs
 endif()

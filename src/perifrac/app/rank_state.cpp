@@ -101,6 +101,9 @@ bool is_point_array(const std::string& name) { return name.rfind("solid/points/"
 bool is_bond_array(const std::string& name) { return name.rfind("solid/bonds/", 0) == 0; }
 // Arrays of the owned points alone (the relaxation's, empty until its first iteration; the
 // contact list's build positions, empty until its first build).
+// Arrays every rank holds whole and alike (the crack flow's masses by bond: its cells are
+// gathered to every rank, coupling/crack_faces.hpp): rank 0's are written, all read them.
+bool is_replicated_array(const std::string& name) { return name.rfind("crack_flow/", 0) == 0; }
 bool is_owned_array(const std::string& name) {
   return name.rfind("relaxation/", 0) == 0 || name == "contact/list/built_at";
 }
@@ -146,6 +149,10 @@ class GatheringVisitor final : public StateVisitor<D> {
         return;
       }
     }
+    if (is_replicated_array(name)) {
+      if (file_) file_->array(name, values);
+      return;
+    }
     if (!is_point_array(name) && !is_owned_array(name))  // Simulation refuses the others
       throw std::logic_error("a distributed checkpoint met the array " + name);
     if (is_owned_array(name) && values.empty()) {  // the same on every rank
@@ -187,6 +194,10 @@ class ScatteringVisitor final : public StateVisitor<D> {
   void pick(const std::string& name, std::vector<T>& values) {
     std::vector<T> whole;
     file_.array(name, whole);
+    if (is_replicated_array(name)) {
+      values = std::move(whole);
+      return;
+    }
     if (is_bond_array(name)) {
       const BondFamilies& bonds = sim_.bonds();
       if (whole.empty()) {  // not yet filled when it was written

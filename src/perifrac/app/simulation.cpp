@@ -111,6 +111,7 @@ Simulation<D>::Simulation(const CaseSpec& spec, std::size_t memory_limit)
     crack_options.spacing = crack_flow_spacing(spec_);
     crack_options.thickness = D == 2 ? spec_.thickness : 1.0;
     crack_flow_ = std::make_unique<CrackFlowCoupling<D>>(crack_options);
+    if (distributed()) crack_flow_->distribute(serial_index_, total_points());  // faces from every rank
     if (spec_.coupling.crack_feed == CouplingSpec::CrackFeed::points)
       crack_mouth_radius_ = 1.5 * std::max(crack_options.spacing, spec_.fluid_spacing());
   }

@@ -13,6 +13,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "perifrac/comm/communicator.hpp"
+#include "perifrac/coupling/crack_faces.hpp"
 #include "perifrac/fluid/crack_flow.hpp"
 #include "perifrac/model/point_store.hpp"
 #include "perifrac/neighbors/bond_family.hpp"
@@ -22,34 +24,38 @@ namespace perifrac {
 template <int D>
 struct CrackCells {
   struct Cell {
-    Index i = 0, j = 0;  // the bond's ends (i < j)
+    Index i = 0, j = 0;  // the bond's ends: rows of `faces` (i before j in the whole order)
     Vec<D> midpoint = Vec<D>::Zero();  // reference configuration
     Vec<D> normal = Vec<D>::Zero();    // unit, from i's side to j's
     double opening = 0;                // w [m]
     double area = 0;                   // A [m^2]
   };
   std::vector<Cell> cells;
-  std::int64_t built_for = -1;  // the broken_count of the last update() that built
+  CrackFaces<D> faces;  // the cells' ends, every rank's (crack_faces.hpp)
 
-  // The cells of the current configuration (owned points only; a bond to a ghost is left
-  // out). The areas carry the 2D thickness through the points' volumes.
+  // One rank: the cells of the current configuration from the store. The areas carry the
+  // 2D thickness through the points' volumes.
   void build(const PointStore<D>& points, const BondFamilies& bonds, const BondFamilies& precrack_cut,
              double spacing);
-  // build() when the broken bonds changed since the last build (broken_count, any count
-  // that grows with every break, differs from the last one), else refresh_openings(): the
-  // cells, their normals, areas and midpoints depend on the broken bonds alone, and a full
-  // build scans every bond.
+  // Collective. The faces brought up to date (their static data again when the broken bonds
+  // changed: broken_count, a count that grows with every break, differs from the last one),
+  // then the cells: rebuilt when the faces were, else their openings refreshed (the cells,
+  // their normals, areas and midpoints depend on the broken bonds alone).
   void update(const PointStore<D>& points, const BondFamilies& bonds, const BondFamilies& precrack_cut,
-              double spacing, std::int64_t broken_count);
-  // The openings at the current configuration, with F of the cells' ends only.
-  void refresh_openings(const PointStore<D>& points, const BondFamilies& bonds);
+              double spacing, std::int64_t broken_count, const std::vector<Index>& serial_of_local = {},
+              std::int64_t real_points = -1, const Communicator& comm = Communicator::world());
   // The crack-flow network of these cells: opening w (clamped at min_opening: a closed cell
   // still joins its neighbours), area A, links within 1.5 dx of width b (2D: thickness;
   // 3D: dx) and the mean opening of their two cells.
   CrackFlowNetwork network(double spacing, double thickness, double min_opening) const;
-  // force[i] += -p_k A_k n_k / V_i, force[j] += p_k A_k n_k / V_j for every cell k.
+  // force[i] += -p_k A_k n_k / V_i, force[j] += p_k A_k n_k / V_j for every cell k, on the
+  // ends this rank owns.
   void add_pressure_forces(const std::vector<double>& pressure, const PointStore<D>& points,
                            std::vector<Vec<D>>& force_density) const;
+
+ private:
+  void build_cells(double spacing);
+  void refresh_openings();
 };
 
 }  // namespace perifrac

@@ -46,7 +46,7 @@ CrackFlowNetwork CrackFlowCoupling<D>::open_network(bool drain_closed_cells) con
 template <int D>
 void CrackFlowCoupling<D>::evaluate(const PointStore<D>& points, const BondFamilies& bonds,
                                     const BondFamilies& precrack_cut, std::int64_t broken_count) {
-  cells_.update(points, bonds, precrack_cut, options_.spacing, broken_count);
+  cells_.update(points, bonds, precrack_cut, options_.spacing, broken_count, serial_of_local_, real_points_);
   pressure_.assign(cells_.cells.size(), 0.0);
   if (cells_.cells.empty()) return;
   CrackFlow flow(options_.material, open_network(false), 0.0);
@@ -61,11 +61,12 @@ void CrackFlowCoupling<D>::advance(double dt, const PointStore<D>& points, const
                                    const BondFamilies& precrack_cut, std::int64_t broken_count,
                                    const CrackMouths<D>* mouths) {
   mouth_deliveries_.clear();
-  cells_.update(points, bonds, precrack_cut, options_.spacing, broken_count);
+  cells_.update(points, bonds, precrack_cut, options_.spacing, broken_count, serial_of_local_, real_points_);
   const std::size_t n = cells_.cells.size();
-  auto key = [&points](const typename CrackCells<D>::Cell& c) {
-    return (static_cast<std::uint64_t>(points.global_id[c.i]) << 32) |
-           static_cast<std::uint64_t>(points.global_id[c.j]);
+  const CrackFaces<D>& faces = cells_.faces;
+  auto key = [&faces](const typename CrackCells<D>::Cell& c) {
+    return (static_cast<std::uint64_t>(faces.global_id[c.i]) << 32) |
+           static_cast<std::uint64_t>(faces.global_id[c.j]);
   };
   mass_.assign(n, 0.0);
   for (std::size_t k = 0; k < n; ++k)
@@ -74,7 +75,7 @@ void CrackFlowCoupling<D>::advance(double dt, const PointStore<D>& points, const
   if (n == 0) return;
   const CrackFlowNetwork net = open_network(true);
   const FluidMaterial& fluid = options_.material;
-  const CrackStorage storage = next_step_storage(dt, points);
+  const CrackStorage storage = next_step_storage(dt);
   bulk_ = storage.bulk_modulus;
   storage_volume_ = storage.volume;
   const std::size_t inlet = inlet_cell();
@@ -92,7 +93,7 @@ void CrackFlowCoupling<D>::advance(double dt, const PointStore<D>& points, const
     for (std::size_t k = 0; k < n; ++k) {
       const auto& c = cells_.cells[k];
       if (!(c.opening > 0)) continue;
-      const Vec<D> at = 0.5 * (points.position[c.i] + points.position[c.j]);
+      const Vec<D> at = 0.5 * (faces.position[c.i] + faces.position[c.j]);
       if (const auto p = mouths->pressure(at)) {
         fixed.emplace_back(static_cast<Index>(k), *p);
         found_mouths.emplace_back(k, at);
@@ -121,17 +122,18 @@ void CrackFlowCoupling<D>::advance(double dt, const PointStore<D>& points, const
 // the cases we run and are left out), and C = dt^2 B^T M^-1 B, the volume the pressures
 // themselves open in that step (crack_fluid_step.hpp). Rigid points do not move.
 template <int D>
-CrackStorage CrackFlowCoupling<D>::next_step_storage(double dt, const PointStore<D>& points) const {
+CrackStorage CrackFlowCoupling<D>::next_step_storage(double dt) const {
   const std::size_t n = cells_.cells.size();
   const FluidMaterial& fluid = options_.material;
+  const CrackFaces<D>& faces = cells_.faces;
   const double floor = 1e-9 * options_.spacing;
   CrackStorage storage;
   storage.bulk_modulus.assign(n, fluid.rho0 * fluid.c0 * fluid.c0);
   storage.volume.resize(n);
-  auto moves = [&points](Index i) { return !(points.flags[i] & kRigid); };
-  auto shift = [&](Index i) -> Vec<D> {
-    if (!moves(i)) return Vec<D>::Zero();
-    return dt * points.velocity[i] + (dt * dt / points.density[i]) * points.internal_force[i];
+  auto moves = [&faces](Index row) { return !(faces.flags[row] & kRigid); };
+  auto shift = [&](Index row) -> Vec<D> {
+    if (!moves(row)) return Vec<D>::Zero();
+    return dt * faces.velocity[row] + (dt * dt / faces.density[row]) * faces.internal_force[row];
   };
   // A broken bond along the crack (normal across it) has no area: it stores nothing, but
   // its volume must stay positive.
@@ -142,16 +144,20 @@ CrackStorage CrackFlowCoupling<D>::next_step_storage(double dt, const PointStore
     storage.volume[a] = std::max(w, floor) * std::max(c.area, least_area);
   }
   if (!(dt > 0)) return storage;
-  // Each face point's cells with the sign of its push (+ on j, - on i).
-  std::unordered_map<Index, std::vector<std::pair<std::size_t, double>>> faces;
+  // Each face point's cells with the sign of its push (+ on j, - on i), keyed by its
+  // whole-store index (the one-rank run's point index: the map's order, and so the order
+  // in which the triplets' duplicates are summed, is the same at any rank count).
+  std::unordered_map<Index, std::vector<std::pair<std::size_t, double>>> by_point;
   for (std::size_t a = 0; a < n; ++a) {
-    faces[cells_.cells[a].j].emplace_back(a, 1.0);
-    faces[cells_.cells[a].i].emplace_back(a, -1.0);
+    by_point[static_cast<Index>(faces.serial[cells_.cells[a].j])].emplace_back(a, 1.0);
+    by_point[static_cast<Index>(faces.serial[cells_.cells[a].i])].emplace_back(a, -1.0);
   }
   std::vector<Eigen::Triplet<double>> entries;
-  for (const auto& [point, list] : faces) {
-    if (!moves(point)) continue;
-    const double inverse_mass = 1.0 / (points.density[point] * points.volume[point]);
+  for (const auto& [point, list] : by_point) {
+    const auto& first = cells_.cells[list.front().first];
+    const Index row = list.front().second > 0 ? first.j : first.i;
+    if (!moves(row)) continue;
+    const double inverse_mass = 1.0 / (faces.density[row] * faces.volume[row]);
     for (const auto& [a, sa] : list)
       for (const auto& [b, sb] : list) {
         const auto &ca = cells_.cells[a], &cb = cells_.cells[b];
@@ -172,10 +178,11 @@ void CrackFlowCoupling<D>::add_loads(const PointStore<D>& points, std::vector<Ve
 template <int D>
 std::vector<double> CrackFlowCoupling<D>::point_pressure(std::size_t points) const {
   std::vector<double> out(points, 0.0);
+  const CrackFaces<D>& faces = cells_.faces;
   for (std::size_t k = 0; k < cells_.cells.size(); ++k) {
     const auto& c = cells_.cells[k];
-    out[c.i] = std::max(out[c.i], pressure_[k]);
-    out[c.j] = std::max(out[c.j], pressure_[k]);
+    for (const Index row : {c.i, c.j})
+      if (const Index i = faces.local[row]; i >= 0) out[i] = std::max(out[i], pressure_[k]);
   }
   return out;
 }

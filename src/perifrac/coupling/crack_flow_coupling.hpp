@@ -48,6 +48,12 @@ class CrackFlowCoupling {
   // to take from those points.
   void advance(double dt, const PointStore<D>& points, const BondFamilies& bonds, const BondFamilies& precrack_cut,
                std::int64_t broken_count = -1, const CrackMouths<D>* mouths = nullptr);
+  // A distributed run: the whole-store index of each local point and the whole store's real
+  // points (the cells' ends are gathered from every rank: crack_faces.hpp).
+  void distribute(std::vector<Index> serial_of_local, std::int64_t real_points) {
+    serial_of_local_ = std::move(serial_of_local);
+    real_points_ = real_points;
+  }
   // While held (the in-situ phase), the inlet neither feeds nor holds a pressure.
   void hold_inlet(bool held) { inlet_held_ = held; }
   // The last advance's mouths: (the cell's current midpoint, the mass it delivered [kg]).
@@ -87,7 +93,7 @@ class CrackFlowCoupling {
     mass_by_bond_.clear();
     for (std::size_t k = 0; k < bonds.size() && k < masses.size(); ++k)
       mass_by_bond_[static_cast<std::uint64_t>(bonds[k])] = masses[k];
-    cells_.built_for = -1;  // rebuild the cells at the next evaluation
+    cells_.faces.built_for = -1;  // rebuild the cells at the next evaluation
   }
   // The pressure in the inlet cell [Pa] (0 before any cell exists).
   double inlet_pressure() const;
@@ -101,10 +107,12 @@ class CrackFlowCoupling {
 
  private:
   CrackFlowNetwork open_network(bool drain_closed_cells) const;
-  CrackStorage next_step_storage(double dt, const PointStore<D>& points) const;
+  CrackStorage next_step_storage(double dt) const;
   std::size_t inlet_cell() const;
 
   CrackFlowOptions options_;
+  std::vector<Index> serial_of_local_;  // empty on one rank
+  std::int64_t real_points_ = -1;       // -1: the store's owned points
   bool inlet_held_ = false;
   CrackCells<D> cells_;
   std::vector<double> pressure_;
