@@ -140,7 +140,7 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
   # the breakdown and the first millimetres of growth along the 2-rank cut at x = 0.1 m;
   # and its checkpoints across rank counts (examples/kgd_crack_flow.yaml, 4 mm).
   add_test(NAME mpi_identity_kgd_crack_flow
-           COMMAND sh -c "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/kgd_case.py ${CMAKE_CURRENT_BINARY_DIR}/mpi_kgd_ci.yaml && /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac> ${CMAKE_CURRENT_BINARY_DIR}/mpi_kgd_ci.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_kgd 2,3,4 --set time.steps=3500")
+           COMMAND sh -c "/usr/bin/python3 ${CMAKE_SOURCE_DIR}/validation/kgd/judged_case.py ${CMAKE_CURRENT_BINARY_DIR}/mpi_kgd_ci.yaml && /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac> ${CMAKE_CURRENT_BINARY_DIR}/mpi_kgd_ci.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_kgd 2,3,4 --set time.steps=3500")
   add_test(NAME mpi_checkpoint_crack_flow
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_restart.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/kgd_crack_flow.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart_crack_flow

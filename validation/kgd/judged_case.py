@@ -1,9 +1,9 @@
 #!/usr/bin/python3
-"""Writes validation/kgd's judged case (the crack flow, softening bonds, the calibrated
+"""Writes this check's judged case (the crack flow, softening bonds, the calibrated
 criterion: crack_flow_variant of case.yaml) at CI size (dx = 2 mm) or full size
 (--full: dx = 1 mm, dt 5e-7 s), for the distributed tests and benchmarks (issue 21).
 
-usage: kgd_case.py OUT.yaml [--full]
+usage: judged_case.py OUT.yaml [--full]
 """
 import importlib.machinery
 import importlib.util
@@ -12,7 +12,7 @@ import sys
 
 import yaml
 
-KGD = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "validation", "kgd")
+KGD = os.path.dirname(os.path.abspath(__file__))
 
 
 def judged_case(full=False):
