@@ -131,10 +131,9 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
   add_test(NAME mpi_checkpoint_contact
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_restart.py $<TARGET_FILE:perifrac>
                    ${contact_across} ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart_contact 130 40 3:2 1:4 2:1)
-  add_test(NAME mpi_refuses_self_contact
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_refusal.py $<TARGET_FILE:perifrac>
-                   ${contact_across} ${CMAKE_CURRENT_BINARY_DIR}/mpi_refusal_self_contact contact.self_contact
-                   --set contact.self_contact=true)
+  add_test(NAME mpi_identity_self_contact
+           COMMAND /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac> ${contact_across}
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_self_contact 2,3,4 --set contact.self_contact=true)
   # The crack flow (coupling/crack_faces: the cells' ends gathered to every rank, the same
   # crack flow solved on each): validation/kgd's judged case at CI size (dx = 2 mm) to 3.5 ms,
   # the breakdown and the first millimetres of growth along the 2-rank cut at x = 0.1 m;
@@ -159,7 +158,7 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
                        mpi_identity_sneddon_static mpi_checkpoint_static_mirrors
                        mpi_overwrite_removes_pieces mpi_errors_collective
                        mpi_identity_contact_across_ranks mpi_identity_contact_impact
-                       mpi_checkpoint_contact mpi_refuses_self_contact
+                       mpi_checkpoint_contact mpi_identity_self_contact
                        mpi_identity_kgd_crack_flow mpi_checkpoint_crack_flow
                        PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 600)  # a deadlock fails, not hangs
 endif()

@@ -173,7 +173,7 @@ TEST(Contact, SameBodyPairsOnlyWithSelfContactAndNeverWhileBonded) {
     contact.add_forces(p, bonds);
     EXPECT_EQ(contact.list().pairs(), 1u);
     EXPECT_EQ(contact.list().bond()[0], 0);  // the half in point 0's family
-    EXPECT_EQ(contact.list().bond()[1], 0);  // the same half, seen from point 1
+    EXPECT_EQ(contact.list().bond()[1], 1);  // point 1's own half (both break together)
     EXPECT_EQ(p.internal_force[0], Vec<2>::Zero());
     EXPECT_EQ(contact.energy(p, bonds), 0.0);
     // The bond breaks (both halves): contact takes over, without a rebuild.

@@ -28,9 +28,6 @@ void refuse_undistributed_features(const CaseSpec& spec, int ranks) {
   // equation of state and viscosity.
   for (std::size_t f = 0; f < spec.fluids.size(); ++f)
     if (spec.fluids[f].region) refuse(fmt::format("fluids[{}].region", f), "a fluid of points");
-  // Contact between bodies runs distributed (contact/contact_ghosts); self-contact reads
-  // the intact flag of a bond whose lower end may be another rank's.
-  if (spec.contact.enabled && spec.contact.self_contact) refuse("contact.self_contact", "self-contact");
   if (!spec.apertures.empty()) refuse("apertures", "an aperture profile");
   for (const auto& [name, material] : spec.materials)
     if (material.model == SolidModel::correspondence)

@@ -168,24 +168,28 @@ void ContactVerletList<D>::find_pairs(const PointStore<D>& points, const BondFam
   for (std::size_t m = 0; m < n; ++m) offset_[m + 1] = offset_[m] + static_cast<std::int64_t>(rows[m].size());
   partner_.resize(static_cast<std::size_t>(offset_[n]));
   bond_.assign(static_cast<std::size_t>(offset_[n]), -1);
-  const bool has_bonds = bonds.points() >= points.size();
+  const std::size_t with_family = bonds.points();  // the points whose families this rank holds
   long later = 0;  // pairs whose partner comes after the member: each pair once, over ranks
 #pragma omp parallel for schedule(static) reduction(+ : later)
   for (long m = 0; m < static_cast<long>(n); ++m) {
     std::int64_t c = offset_[m];
+    const Index i = members_[m];
     for (const Index k : rows[m]) {
       partner_[c] = k;
       later += after(k, static_cast<Index>(m));
-      // The bond, if any, from the lower end: two members of one body (self-contact; a
-      // distributed run refuses it, so no ghost of the same body is ever a partner here).
-      if (has_bonds && static_cast<std::size_t>(k) < n && body[m] == body[k]) {
-        const Index i = members_[m], j = members_[k];
-        const Index lo_end = std::min(i, j), hi_end = std::max(i, j);
-        for (std::int64_t h = bonds.offset[lo_end]; h < bonds.offset[lo_end + 1]; ++h)
-          if (bonds.partner[h] == hi_end) {
+      // A same-body pair's bond, if any: the half in the member's own family (both halves
+      // break together, so each row reads the same intact state; a ghost partner, found by
+      // its global id among the family's partners, may be another rank's point).
+      if (body[m] == body[k] && static_cast<std::size_t>(i) < with_family) {
+        const bool member = static_cast<std::size_t>(k) < n;
+        const Index j = member ? members_[k] : -1;
+        for (std::int64_t h = bonds.offset[i]; h < bonds.offset[i + 1]; ++h) {
+          const Index q = bonds.partner[h];
+          if (member ? q == j : points.global_id[q] == id_[k]) {
             bond_[c] = h;
             break;
           }
+        }
       }
       ++c;
     }

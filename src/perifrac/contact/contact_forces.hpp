@@ -71,7 +71,8 @@ class ContactVerletList {
   // last build (ContactForces asks every rank: one rebuilds, all do).
   bool needs_rebuild(const PointStore<D>& points) const;
   // Collective. All pairs of candidates within d + skin that may touch: different bodies,
-  // or (self-contact) one body; never two rigid points. Same-body pairs record their bond.
+  // or (self-contact) one body; never two rigid points. Same-body pairs record their bond
+  // (the half in the member's family).
   void rebuild(const PointStore<D>& points, const BondFamilies& bonds, const Communicator& comm);
   // Collective. The candidates' current positions (members from the store, ghosts from
   // their owners).
@@ -88,9 +89,10 @@ class ContactVerletList {
   // candidate indices (a member's index m, or members().size() + its ghost's index).
   const std::vector<std::int64_t>& offset() const { return offset_; }
   const std::vector<Index>& partner() const { return partner_; }
-  // Index of the bond half of the pair in the family of its lower-index point, or -1 if
-  // the two points were never bonded (different bodies, a precrack between them). Both
-  // rows of a pair hold the same index, so both see the same intact byte.
+  // Index of the bond half of the pair in the member's own family, or -1 if the two points
+  // were never bonded (different bodies, a precrack between them). A bond's two halves
+  // break together, so the two rows of a pair see the same intact state, on one rank or
+  // two.
   const std::vector<std::int64_t>& bond() const { return bond_; }
   // The candidates' data: current positions (of the last refresh or build), volumes,
   // laws, flags; and whether candidate a comes after b in the (global id, index) order,
