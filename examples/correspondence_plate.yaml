@@ -14,7 +14,7 @@ materials:
     youngs_modulus: 2.8e9
     poisson_ratio: 0.37
     influence: gaussian
-    stabilization: 0.1
+    stabilization: 0.3      # 0.1 went unstable once the crack had crossed (step ~1050, the energy guard)
     fracture_toughness: 1.88e6
 bodies:
   - name: plate

@@ -81,6 +81,13 @@ add_test(NAME example_default_whole_run
                  ${CMAKE_CURRENT_BINARY_DIR}/examples/default_whole_run)
 set_tests_properties(example_default_whole_run PROPERTIES LABELS examples TIMEOUT 600)
 
+# The correspondence example whole (~1.5 s): its fracture must stay stable to the end (with
+# G_s = 0.1 it went unstable after the crack had crossed, which 20 steps never reach).
+add_test(NAME example_whole_run_correspondence_plate
+         COMMAND $<TARGET_FILE:perifrac> run ${CMAKE_SOURCE_DIR}/examples/correspondence_plate.yaml
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/examples/correspondence_whole --overwrite)
+set_tests_properties(example_whole_run_correspondence_plate PROPERTIES LABELS examples TIMEOUT 300)
+
 # Distributed runs (issue 21): bit-identical to one rank at 2, 3 and 4 ranks (oversubscribed
 # on this 2-core machine: correctness, not speed), and refusals of what is not distributed.
 find_program(PERIFRAC_MPIRUN mpirun)
@@ -144,6 +151,12 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_restart.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/kgd_crack_flow.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart_crack_flow
                    7000 5000 3:2 1:3)
+  # The correspondence model: its B tensors and stabilisation factors travel with the
+  # solid state; the notched plate's crack crosses the ranks.
+  add_test(NAME mpi_identity_correspondence
+           COMMAND /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac>
+                   ${CMAKE_SOURCE_DIR}/examples/correspondence_plate.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_correspondence 2,3,4 --crack-across-ranks)
   add_test(NAME mpi_overwrite_removes_pieces
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_overwrite.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/plate_tension.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_overwrite)
@@ -159,6 +172,6 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
                        mpi_overwrite_removes_pieces mpi_errors_collective
                        mpi_identity_contact_across_ranks mpi_identity_contact_impact
                        mpi_checkpoint_contact mpi_identity_self_contact
-                       mpi_identity_kgd_crack_flow mpi_checkpoint_crack_flow
+                       mpi_identity_kgd_crack_flow mpi_checkpoint_crack_flow mpi_identity_correspondence
                        PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 600)  # a deadlock fails, not hangs
 endif()

@@ -29,9 +29,6 @@ void refuse_undistributed_features(const CaseSpec& spec, int ranks) {
   for (std::size_t f = 0; f < spec.fluids.size(); ++f)
     if (spec.fluids[f].region) refuse(fmt::format("fluids[{}].region", f), "a fluid of points");
   if (!spec.apertures.empty()) refuse("apertures", "an aperture profile");
-  for (const auto& [name, material] : spec.materials)
-    if (material.model == SolidModel::correspondence)
-      refuse("materials." + name + ".model", "a correspondence material");
 }
 
 }  // namespace

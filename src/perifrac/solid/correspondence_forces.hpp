@@ -45,6 +45,14 @@ class CorrespondenceForces {
     return 2.0 * law.stabilization * law.pmb_c * w / r0;
   }
   bool active() const { return !F_.empty(); }
+  // What the force pass reads at a partner j (B_j, g_j): f(array) for each, once prepared
+  // (the first state pass of a case with a correspondence material, on every rank).
+  template <typename F>
+  void for_each_partner_state(F&& f) {
+    if (!active()) return;
+    f(B_);
+    f(g_);
+  }
   // Of the last state_pass; identity / zero for points of other models.
   const Mat<D>& deformation_gradient(Index i) const { return F_[i]; }
   // First Piola stress P of point i (zero where K is singular or for other models).

@@ -53,12 +53,14 @@ class SolidForces {
   }
 
   // The per-point arrays of pass 1 that the force pass reads at a partner besides the
-  // store's dilatation: f(array) for each (the LPS/PMB force-state coefficients), so that
-  // a GhostSync can bring them to the ghosts. Correspondence keeps tensors of its own.
+  // store's dilatation: f(array) for each (the LPS/PMB force-state coefficients and, with a
+  // correspondence material, its B tensors and stabilisation factors), so that a GhostSync
+  // can bring them to the ghosts. f takes std::vector<double>& and std::vector<Mat<D>>&.
   template <typename F>
   void for_each_partner_state(F&& f) {
     f(coeff_a_);
     f(coeff_b_);
+    correspondence_.for_each_partner_state(f);
   }
 
   // The correspondence state (F, P) of the last compute(); active() is false when no

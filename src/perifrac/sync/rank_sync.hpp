@@ -12,8 +12,8 @@
 
 namespace perifrac {
 
-// ghosts[plan.receive] = owners' field[plan.send]. T is a double or a Vec<D> (its bytes are
-// its values: Eigen's fixed-size vectors hold just their coefficients).
+// ghosts[plan.receive] = owners' field[plan.send]. T is a double, a Vec<D> or a Mat<D> (its
+// bytes are its values: Eigen's fixed-size types hold just their coefficients).
 template <typename T>
 void exchange_ghosts(const Communicator& comm, const HaloPlan& plan, std::vector<T>& field) {
   const std::size_t neighbours = plan.ranks.size();
@@ -52,7 +52,7 @@ class RankSync final : public GhostSync<D> {
   }
   void solid_state(PointStore<D>& points, SolidForces<D>& solid) override {
     exchange_ghosts(comm_, plan_, points.dilatation);
-    solid.for_each_partner_state([this](std::vector<double>& values) { exchange_ghosts(comm_, plan_, values); });
+    solid.for_each_partner_state([this](auto& values) { exchange_ghosts(comm_, plan_, values); });
     solid.copy_state_to_images(points);
   }
   void damage(PointStore<D>& points) override { exchange_ghosts(comm_, plan_, points.damage); }
