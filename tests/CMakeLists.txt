@@ -117,11 +117,11 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
   add_test(NAME mpi_identity_sneddon_static
            COMMAND /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/sneddon_crack.yaml
-                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_sneddon 2,3,4 --unset apertures)
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_sneddon 2,3,4)
   add_test(NAME mpi_checkpoint_static_mirrors
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_restart.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/sneddon_crack.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart_static
-                   400 200 3:2 3:1 1:2 -- --unset apertures --set time.tolerance=1e-12)
+                   400 200 3:2 3:1 1:2 -- --set time.tolerance=1e-12)
   # Contact between bodies (contact/contact_ghosts: each rank's ghosts of its own, gathered
   # at every list build): two blocks thrown at each other with Zoltan's first cut in the gap
   # between them, so that every pair in contact joins two ranks (without the ghosts the

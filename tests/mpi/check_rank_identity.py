@@ -2,7 +2,8 @@
 """A distributed run must be the run on one rank, bit for bit (issue 21).
 
 Runs CASE once without mpirun (the serial path) and once under `mpirun -np N` for each N,
-and compares summary.json's state_hash and the whole series.csv. Exit 1 on any difference.
+and compares summary.json's state_hash, the whole series.csv and every aperture_*.csv.
+Exit 1 on any difference.
 
 usage: check_rank_identity.py PERIFRAC CASE WORKDIR RANKS [--crack-across-ranks] [--set key=value ...]
   --crack-across-ranks: also require that the last frame's damage lies on two or more ranks.
@@ -39,6 +40,10 @@ def main():
             summary = json.load(f)
         with open(os.path.join(out, "series.csv")) as f:
             series = f.read()
+        for name in sorted(os.listdir(out)):  # aperture profiles: part of the comparison
+            if name.startswith("aperture_") and name.endswith(".csv"):
+                with open(os.path.join(out, name)) as f:
+                    series += f"\n{name}\n" + f.read()
         runs[n] = (summary, series)
         print(f"{n:>6}: ranks {summary['ranks']}, state_hash {summary['state_hash']}, "
               f"broken bonds {summary['broken_bonds']}, {summary['wall_seconds']:.2f} s")
@@ -52,7 +57,7 @@ def main():
             print(f"FAIL: state_hash at {n} ranks {summary['state_hash']} != serial {serial_summary['state_hash']}")
             failed = True
         if series != serial_series:
-            print(f"FAIL: series.csv at {n} ranks differs from the serial run's")
+            print(f"FAIL: series.csv or an aperture file at {n} ranks differs from the serial run's")
             failed = True
     if crack_across:  # the crack must cross rank boundaries, or the test shows little
         for n in runs:

@@ -23,8 +23,11 @@ FrameOutput<D>::FrameOutput(const Simulation<D>& sim, std::string out_dir, std::
 template <int D>
 void FrameOutput<D>::prepare() {
   (void)selected_fields();  // an unknown field name is bad input: fail before writing anything
+  std::vector<long> serial_of;  // a distributed run's whole-store indices of the owned points
+  if (Communicator::world().distributed())
+    for (std::size_t i = 0; i < sim_.real_points(); ++i) serial_of.push_back(sim_.serial_index(i));
   for (const ApertureSpec& aperture : sim_.spec().apertures)  // bad input too: before writing
-    apertures_.emplace_back(sim_.spec(), aperture, sim_.points());
+    apertures_.emplace_back(sim_.spec(), aperture, sim_.points(), serial_of);
 }
 
 template <int D>
@@ -78,6 +81,11 @@ void FrameOutput<D>::write() {
       const std::string name = "frames/" + stem + ".pvtu";
       write_pvtu((fs::path(out_) / name).string(), pieces, fields);
       pvd_.add(sim_.time(), name, 0);
+    }
+    for (const auto& aperture : apertures_) {  // gathered to rank 0, which writes it
+      const std::string text = aperture.csv(points, sim_.step_index(), sim_.time());
+      if (comm.root())
+        write_file_atomically((fs::path(out_) / ("aperture_" + aperture.name() + ".csv")).string(), text);
     }
     return;
   }

@@ -28,7 +28,6 @@ void refuse_undistributed_features(const CaseSpec& spec, int ranks) {
   // equation of state and viscosity.
   for (std::size_t f = 0; f < spec.fluids.size(); ++f)
     if (spec.fluids[f].region) refuse(fmt::format("fluids[{}].region", f), "a fluid of points");
-  if (!spec.apertures.empty()) refuse("apertures", "an aperture profile");
 }
 
 }  // namespace
