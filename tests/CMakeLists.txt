@@ -151,6 +151,16 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_restart.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/kgd_crack_flow.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart_crack_flow
                    7000 5000 3:2 1:3)
+  # The crack flow in 3D beside two symmetry planes: validation/penny_crack_flow's penny fed
+  # at its centre (the check's dynamic run at CI size, 300 steps; 52 cells, their images'
+  # bonds left out on every rank alike).
+  add_test(NAME mpi_identity_penny_crack_flow
+           COMMAND /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac>
+                   ${CMAKE_SOURCE_DIR}/validation/penny_crack_flow/case.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_penny 2,3 --unset time.tolerance --unset time.max_iterations
+                   --set time.solver=dynamic --set time.steps=300 --unset coupling.crack_inlet_pressure
+                   --set coupling.crack_injection_rate=0.046 --set discretization.spacing=0.125
+                   "--set" "coupling.crack_inlet=[0.0625, 0.0625, 0]")
   # The correspondence model: its B tensors and stabilisation factors travel with the
   # solid state; the notched plate's crack crosses the ranks.
   add_test(NAME mpi_identity_correspondence
@@ -173,5 +183,6 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
                        mpi_identity_contact_across_ranks mpi_identity_contact_impact
                        mpi_checkpoint_contact mpi_identity_self_contact
                        mpi_identity_kgd_crack_flow mpi_checkpoint_crack_flow mpi_identity_correspondence
+                       mpi_identity_penny_crack_flow
                        PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 600)  # a deadlock fails, not hangs
 endif()
