@@ -143,7 +143,9 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
                    ${CMAKE_CURRENT_BINARY_DIR}/mpi_self_contact 2,3,4 --set contact.self_contact=true)
   # The crack flow (coupling/crack_faces: the cells' ends gathered to every rank, the same
   # crack flow solved on each): validation/kgd's judged case at CI size (dx = 2 mm) to 3.5 ms,
-  # the breakdown and the first millimetres of growth along the 2-rank cut at x = 0.1 m;
+  # the breakdown and the first millimetres of growth along the 2-rank cut at x = 0.1 m (the
+  # points with damage >= 0.2 lie on two ranks at 2 and 4 ranks, on one at 3: measured with
+  # --crack-across-ranks=0.2, not required here);
   # and its checkpoints across rank counts (examples/kgd_crack_flow.yaml, 4 mm).
   add_test(NAME mpi_identity_kgd_crack_flow
            COMMAND sh -c "/usr/bin/python3 ${CMAKE_SOURCE_DIR}/validation/kgd/judged_case.py ${CMAKE_CURRENT_BINARY_DIR}/mpi_kgd_ci.yaml && /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac> ${CMAKE_CURRENT_BINARY_DIR}/mpi_kgd_ci.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_kgd 2,3,4 --set time.steps=3500")

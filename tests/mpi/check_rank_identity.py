@@ -5,8 +5,9 @@ Runs CASE once without mpirun (the serial path) and once under `mpirun -np N` fo
 and compares summary.json's state_hash, the whole series.csv and every aperture_*.csv.
 Exit 1 on any difference.
 
-usage: check_rank_identity.py PERIFRAC CASE WORKDIR RANKS [--crack-across-ranks] [--set key=value ...]
-  --crack-across-ranks: also require that the last frame's damage lies on two or more ranks.
+usage: check_rank_identity.py PERIFRAC CASE WORKDIR RANKS [--crack-across-ranks[=D]] [--set key=value ...]
+  --crack-across-ranks: also require that the last frame's damage (points with damage >= D,
+  default 0.5; a point beside a clean crack reaches ~0.4) lies on two or more ranks.
 """
 import json
 import os
@@ -25,8 +26,13 @@ def run(command, env):
 def main():
     perifrac, case, work, ranks = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
     extra = sys.argv[5:]
-    crack_across = "--crack-across-ranks" in extra
-    extra = [a for a in extra if a != "--crack-across-ranks"]
+    crack_across = None  # the damage threshold, when asked
+    for a in extra:
+        if a == "--crack-across-ranks":
+            crack_across = 0.5
+        elif a.startswith("--crack-across-ranks="):
+            crack_across = float(a.split("=", 1)[1])
+    extra = [a for a in extra if not a.startswith("--crack-across-ranks")]
     env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1",
                OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
     shutil.rmtree(work, ignore_errors=True)
@@ -59,20 +65,20 @@ def main():
         if series != serial_series:
             print(f"FAIL: series.csv or an aperture file at {n} ranks differs from the serial run's")
             failed = True
-    if crack_across:  # the crack must cross rank boundaries, or the test shows little
+    if crack_across is not None:  # the crack must cross rank boundaries, or the test shows little
         for n in runs:
             if n == "serial":
                 continue
-            pieces = damaged_pieces(os.path.join(work, f"ranks_{n}"))
-            print(f"{n:>6}: ranks holding damage >= 0.5 in the last frame: {pieces}")
+            pieces = damaged_pieces(os.path.join(work, f"ranks_{n}"), crack_across)
+            print(f"{n:>6}: ranks holding damage >= {crack_across:g} in the last frame: {pieces}")
             if len(pieces) < 2:
                 print(f"FAIL: at {n} ranks the crack lies on {len(pieces)} rank(s); it must cross between ranks")
                 failed = True
     sys.exit(1 if failed else 0)
 
 
-def damaged_pieces(out):
-    """The ranks whose piece of the last frame holds a point with damage >= 0.5."""
+def damaged_pieces(out, threshold):
+    """The ranks whose piece of the last frame holds a point with damage >= threshold."""
     import glob
     import vtk
     from vtk.util.numpy_support import vtk_to_numpy
@@ -84,7 +90,7 @@ def damaged_pieces(out):
         reader.SetFileName(piece)
         reader.Update()
         damage = vtk_to_numpy(reader.GetOutput().GetPointData().GetArray("damage"))
-        if damage.size and damage.max() >= 0.5:
+        if damage.size and damage.max() >= threshold:
             ranks.append(int(piece[len(stem) + 1:-len(".vtu")]))
     return ranks
 
