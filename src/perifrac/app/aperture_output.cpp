@@ -54,19 +54,15 @@ std::vector<std::tuple<double, long, double>> ApertureOutput<D>::gather(
     const std::vector<std::pair<double, Index>>& layer, const PointStore<D>& points) const {
   const Vec<D> n = from3<D>(face_.normal.normalized());
   using Record = std::tuple<double, long, double>;
-  std::vector<char> bytes(layer.size() * sizeof(Record));
-  for (std::size_t k = 0; k < layer.size(); ++k) {
-    const Index i = layer[k].second;
-    const Record record{layer[k].first, serial_of_.empty() ? static_cast<long>(i) : serial_of_[i],
-                        (points.position[i] - points.reference[i]).dot(n)};
-    std::memcpy(bytes.data() + k * sizeof(Record), &record, sizeof record);
-  }
-  const Communicator& comm = Communicator::world();
   std::vector<Record> all;
-  if (!comm.distributed()) {
-    all.resize(layer.size());
-    if (!bytes.empty()) std::memcpy(static_cast<void*>(all.data()), bytes.data(), bytes.size());
-  } else {
+  for (const auto& [s, i] : layer)
+    all.emplace_back(s, serial_of_.empty() ? static_cast<long>(i) : serial_of_[i],
+                     (points.position[i] - points.reference[i]).dot(n));
+  const Communicator& comm = Communicator::world();
+  if (comm.distributed()) {  // every rank's records to rank 0, as bytes
+    std::vector<char> bytes(all.size() * sizeof(Record));
+    if (!bytes.empty()) std::memcpy(bytes.data(), static_cast<const void*>(all.data()), bytes.size());
+    all.clear();
     for (const std::vector<char>& part : comm.gather(bytes))
       for (std::size_t at = 0; at + sizeof(Record) <= part.size(); at += sizeof(Record)) {
         Record record;

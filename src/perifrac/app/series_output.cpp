@@ -1,9 +1,6 @@
 // The time series of a run (series_output.hpp): columns, probes and rows.
 #include "perifrac/app/series_output.hpp"
 
-#include "perifrac/comm/communicator.hpp"
-#include "perifrac/core/exact_sum.hpp"
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -12,6 +9,8 @@
 #include <utility>
 
 #include "perifrac/app/front_probes.hpp"
+#include "perifrac/comm/communicator.hpp"
+#include "perifrac/core/exact_sum.hpp"
 
 namespace perifrac {
 

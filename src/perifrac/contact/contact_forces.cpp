@@ -20,6 +20,19 @@ double contact_micromodulus(const MaterialLaw& law, int dimension, double horizo
   return 12.0 * kappa / (std::numbers::pi * std::pow(horizon, 3) * thickness);
 }
 
+namespace {
+
+// The contact members: the owned real points (mirror images take no part).
+template <int D>
+std::vector<Index> contact_members(const PointStore<D>& points) {
+  std::vector<Index> members;
+  for (std::size_t i = 0; i < points.owned && i < points.size(); ++i)
+    if (!(points.flags[i] & kFictitious)) members.push_back(static_cast<Index>(i));
+  return members;
+}
+
+}  // namespace
+
 template <int D>
 ContactVerletList<D>::ContactVerletList(const ContactParameters& params, std::vector<Index> members)
     : params_(params), members_(std::move(members)) {
@@ -29,9 +42,7 @@ ContactVerletList<D>::ContactVerletList(const ContactParameters& params, std::ve
 
 template <int D>
 void ContactVerletList<D>::use_owned_points(const PointStore<D>& points) {
-  members_.clear();
-  for (std::size_t i = 0; i < points.owned && i < points.size(); ++i)
-    if (!(points.flags[i] & kFictitious)) members_.push_back(static_cast<Index>(i));
+  members_ = contact_members(points);
   built_at_.clear();
   offset_.assign(members_.size() + 1, 0);
   partner_.clear();
@@ -205,18 +216,6 @@ std::size_t ContactVerletList<D>::bytes() const {
          offset_.capacity() * sizeof(std::int64_t) + partner_.capacity() * sizeof(Index) +
          bond_.capacity() * sizeof(std::int64_t);
 }
-
-namespace {
-
-template <int D>
-std::vector<Index> contact_members(const PointStore<D>& points) {
-  std::vector<Index> members;
-  for (std::size_t i = 0; i < points.owned && i < points.size(); ++i)
-    if (!(points.flags[i] & kFictitious)) members.push_back(static_cast<Index>(i));
-  return members;
-}
-
-}  // namespace
 
 namespace {
 
