@@ -175,9 +175,31 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
   add_test(NAME mpi_errors_collective
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_collective_error.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/plate_tension.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_errors)
+  # The fluid of points (every rank advances it whole; its walls read the whole solid's
+  # view, sync/whole_solid_view.hpp): the default example, the fluid-driven fracture whose
+  # crack crosses the ranks; the dam break; the paper's KGD (fluid points injected into
+  # the breaking rock); a checkpoint of the default example while the crack grows.
+  add_test(NAME mpi_identity_fluid_fracture
+           COMMAND /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac>
+                   ${CMAKE_SOURCE_DIR}/examples/fluid_fracture.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_fluid_fracture 2,3,4 --crack-across-ranks=0.3)
+  add_test(NAME mpi_identity_dam_break
+           COMMAND /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac>
+                   ${CMAKE_SOURCE_DIR}/examples/dam_break_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_dam_break 2,3,4)
+  add_test(NAME mpi_identity_kgd_fluid_points
+           COMMAND /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac>
+                   ${CMAKE_SOURCE_DIR}/examples/kgd_injection.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_kgd_points 2,3,4
+                   --set time.end_time=0.003)
+  add_test(NAME mpi_checkpoint_fluid
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_restart.py $<TARGET_FILE:perifrac>
+                   ${CMAKE_SOURCE_DIR}/examples/fluid_fracture.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart_fluid
+                   10000 8000 3:2 1:3)
+  # What is refused: a fluid of points beside symmetry planes (the walls would read mirror
+  # images of the whole solid that no rank makes).
   add_test(NAME mpi_refuses_fluid
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_refusal.py $<TARGET_FILE:perifrac>
-                   ${CMAKE_SOURCE_DIR}/examples/dam_break_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_refusal "fluids[0].region")
+                   ${CMAKE_SOURCE_DIR}/examples/dam_break_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_refusal
+                   symmetry_planes "--set" "symmetry_planes=[{axis: x, position: 0}]")
   set_tests_properties(mpi_identity_plate_crack mpi_identity_lammps_cube mpi_refuses_fluid
                        mpi_checkpoint_other_rank_count mpi_checkpoint_bilinear_law
                        mpi_identity_sneddon_static mpi_checkpoint_static_mirrors
@@ -185,6 +207,7 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
                        mpi_identity_contact_across_ranks mpi_identity_contact_impact
                        mpi_checkpoint_contact mpi_identity_self_contact
                        mpi_identity_kgd_crack_flow mpi_checkpoint_crack_flow mpi_identity_correspondence
-                       mpi_identity_penny_crack_flow
+                       mpi_identity_penny_crack_flow mpi_identity_fluid_fracture mpi_identity_dam_break
+                       mpi_identity_kgd_fluid_points mpi_checkpoint_fluid
                        PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 600)  # a deadlock fails, not hangs
 endif()

@@ -81,6 +81,7 @@ void FrameOutput<D>::write() {
       const std::string name = "frames/" + stem + ".pvtu";
       write_pvtu((fs::path(out_) / name).string(), pieces, fields);
       pvd_.add(sim_.time(), name, 0);
+      write_fluid(index);  // every rank holds the whole fluid: rank 0 writes it
     }
     for (const auto& aperture : apertures_) {  // gathered to rank 0, which writes it
       const std::string text = aperture.csv(points, sim_.step_index(), sim_.time());
@@ -94,19 +95,24 @@ void FrameOutput<D>::write() {
             selected_fields());
   ++frames_;  // only once on disk: summary.json's frame count after a failed write
   pvd_.add(sim_.time(), name, 0);
-  if (const auto* fluid = sim_.fluid()) {  // fluid points: a second file, part 1 of the timestep
-    const auto& fp = fluid->points();
-    std::vector<double> fxyz(fp.size() * 3, 0.0);
-    for (std::size_t i = 0; i < fp.size(); ++i)
-      for (int d = 0; d < D; ++d) fxyz[3 * i + d] = fp.position[i][d];
-    const std::string fname = fmt::format("frames/{}_fluid_{:06d}.vtu", stem_, index);
-    write_vtu((fs::path(out_) / fname).string(), static_cast<long>(fp.size()), fxyz,
-              fluid->output_fields());
-    pvd_.add(sim_.time(), fname, 1);
-  }
+  write_fluid(index);
   for (const auto& aperture : apertures_)  // the state of the latest frame
     write_file_atomically((fs::path(out_) / ("aperture_" + aperture.name() + ".csv")).string(),
                           aperture.csv(points, sim_.step_index(), sim_.time()));
+}
+
+// Fluid points: a second file, part 1 of the timestep.
+template <int D>
+void FrameOutput<D>::write_fluid(long index) {
+  const auto* fluid = sim_.fluid();
+  if (!fluid) return;
+  const auto& fp = fluid->points();
+  std::vector<double> fxyz(fp.size() * 3, 0.0);
+  for (std::size_t i = 0; i < fp.size(); ++i)
+    for (int d = 0; d < D; ++d) fxyz[3 * i + d] = fp.position[i][d];
+  const std::string fname = fmt::format("frames/{}_fluid_{:06d}.vtu", stem_, index);
+  write_vtu((fs::path(out_) / fname).string(), static_cast<long>(fp.size()), fxyz, fluid->output_fields());
+  pvd_.add(sim_.time(), fname, 1);
 }
 
 template class FrameOutput<2>;

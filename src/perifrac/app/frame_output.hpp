@@ -34,6 +34,7 @@ class FrameOutput {
 
  private:
   FieldRegistry selected_fields() const;
+  void write_fluid(long index);
 
   const Simulation<D>& sim_;
   std::string out_;

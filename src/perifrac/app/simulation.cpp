@@ -92,12 +92,14 @@ Simulation<D>::Simulation(const CaseSpec& spec, std::size_t memory_limit)
     contact_ = std::make_unique<ContactForces<D>>(contact, std::move(contact_laws), points_);
   }
   stable_dt_ = estimate_stable_dt();  // on the whole store: the same on every rank
-  if (Communicator::world().distributed()) distribute();
-  double auto_dt = spec_.time.safety_factor * stable_dt_;
   const bool fluid_points = std::any_of(spec_.fluids.begin(), spec_.fluids.end(),
                                         [](const FluidSpec& f) { return f.region != nullptr; });
-  if (fluid_points) {  // fluid ids follow the solid ids
-    build_fluid();
+  // On the whole store, before a distributed run keeps its share: the walls are sampled from
+  // every solid point, and the fluid (not divided among the ranks) reads them all.
+  if (fluid_points) build_fluid();
+  if (Communicator::world().distributed()) distribute();
+  double auto_dt = spec_.time.safety_factor * stable_dt_;
+  if (fluid_points) {
     const double fluid_dt = fluid_->time_step();  // has its own CFL factor
     stable_dt_ = std::min(stable_dt_, fluid_dt);
     auto_dt = std::min(auto_dt, fluid_dt);
@@ -172,7 +174,7 @@ template <int D>
 FluidReport Simulation<D>::fluid_report() const {
   if (!fluid_) return {};
   FluidReport report = fluid_->report();
-  report.penetrations = walls_->penetrations(*fluid_, points_, rigid_regions_);
+  report.penetrations = walls_->penetrations(*fluid_, wall_solid(), rigid_regions_);
   return report;
 }
 

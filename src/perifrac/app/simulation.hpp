@@ -19,6 +19,7 @@
 #include "perifrac/coupling/held_fluid.hpp"
 #include "perifrac/coupling/wall_coupling.hpp"
 #include "perifrac/fluid/fluid_system.hpp"
+#include "perifrac/sync/whole_solid_view.hpp"
 #include "perifrac/integrate/dynamic_relaxation.hpp"
 #include "perifrac/model/field_registry.hpp"
 #include "perifrac/model/point_store.hpp"
@@ -180,6 +181,10 @@ class Simulation {
   std::unique_ptr<FluidSystem<D>> fluid_;          // case `fluids` only
   std::unique_ptr<WallCoupling<D>> walls_;         // with fluid_
   std::unique_ptr<HeldFluidFollower<D>> held_;     // with fluid_
+  // A distributed run with fluid points: the whole solid, which the (undivided) fluid's
+  // walls read; null otherwise, and the walls read points_.
+  std::unique_ptr<WholeSolidView<D>> wall_view_;
+  const PointStore<D>& wall_solid() const { return wall_view_ ? wall_view_->store() : points_; }
   std::vector<RegionPtr> rigid_regions_;           // penetration count of the fluid
   std::unique_ptr<CrackFlowCoupling<D>> crack_flow_;  // coupling.crack_flow: lubrication
   // crack_feed: points: a crack cell within this distance of fluid points is a mouth [m]

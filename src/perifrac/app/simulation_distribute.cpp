@@ -24,10 +24,12 @@ void refuse_undistributed_features(const CaseSpec& spec, int ranks) {
                                  "on one rank, with OpenMP threads (--threads)",
                                  what, ranks));
   };
-  // A fluid of points (a region); a fluid without one only gives the crack flow its
-  // equation of state and viscosity.
-  for (std::size_t f = 0; f < spec.fluids.size(); ++f)
-    if (spec.fluids[f].region) refuse(fmt::format("fluids[{}].region", f), "a fluid of points");
+  // A fluid of points beside symmetry planes: its walls would read the whole solid's
+  // mirror images, which no rank makes (each makes those its bonds reach).
+  if (!spec.symmetry_planes.empty())
+    for (std::size_t f = 0; f < spec.fluids.size(); ++f)
+      if (spec.fluids[f].region)
+        refuse("symmetry_planes", fmt::format("a fluid of points (fluids[{}].region) beside symmetry planes", f));
 }
 
 }  // namespace
@@ -44,6 +46,11 @@ void Simulation<D>::distribute() {
     for (const auto& [image, source] : mirrors_.sources()) source_of[image] = source;
   }
   RankShare share = share_points({&bonds_, &precrack_cut_}, owner, comm.rank(), comm.size(), source_of);
+  // The fluid of points is not divided: every rank advances it whole, as one rank does, its
+  // walls reading the whole solid (sync/whole_solid_view.hpp).
+  if (fluid_ && !fluid_->empty())
+    wall_view_ = std::make_unique<WholeSolidView<D>>(
+        points_, std::vector<Index>(share.whole_of_local.begin(), share.whole_of_local.begin() + share.owned), comm);
   // The images' roots and reflections, renumbered (reflection_signs numbers the images of
   // the whole store).
   const std::vector<std::pair<Index, Index>> roots = mirrors_.roots();
@@ -63,7 +70,8 @@ void Simulation<D>::distribute() {
   if (contact_) contact_->use_owned_points(points_);  // its ghosts come at each list build
   serial_index_ = share.whole_of_local;
   halo_points_sent_ = share.halo.sent_points();
-  // Ghost velocities are read by the mirror images only (a distributed run has no fluid).
+  // Ghost velocities are read by the mirror images only (the fluid's walls read the whole
+  // solid's view, which takes the owned points' velocities).
   // Decided by the case, the same on every rank: a rank may hold no image at all, and a
   // rank that skipped an exchange its neighbours make would leave them waiting.
   sync_ = std::make_unique<RankSync<D>>(comm, std::move(share.halo), mirrors_, !spec_.symmetry_planes.empty());

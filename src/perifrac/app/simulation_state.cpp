@@ -45,6 +45,7 @@ void Simulation<D>::visit_state(StateVisitor<D>& visitor) {
 template <int D>
 void Simulation<D>::restored() {
   if (fluid_) fluid_->restored();
+  if (wall_view_) wall_view_->refresh(points_);  // the outputs before the next step read it
   if (contact_) contact_->restored(points_, bonds_);
   // The state pass without breaking recomputes, at the restored positions, the per-point
   // state that only outputs read between steps (the force-state coefficients, the

@@ -151,7 +151,8 @@ void Simulation<D>::fluid_advance() {
   fluid.kick(dt_);
   const bool gradient = fluid.needs_density_gradient();
   fluid.continuity_gradient(gradient);
-  walls_->add_velocity_gradient(fluid, points_, gradient);
+  if (wall_view_) wall_view_->refresh_velocities(points_);  // the half kick's
+  walls_->add_velocity_gradient(fluid, wall_solid(), gradient);
   fluid.finalize_velocity_gradient(gradient);
   fluid.density_diffusion();
   fluid.drift(dt_);
@@ -173,30 +174,32 @@ template <int D>
 void Simulation<D>::fluid_forces() {
   FluidSystem<D>& fluid = *fluid_;
   if (fluid.empty()) return;
-  if (!held_->empty()) held_->follow(fluid, points_);
+  if (wall_view_) wall_view_->refresh(points_);  // after the drift and the damage update
+  const PointStore<D>& solid = wall_solid();
+  if (!held_->empty()) held_->follow(fluid, solid);
   fluid.update_families();
-  walls_->build_families(fluid, points_);  // weights omega (1 - damage) V: after the damage sync
+  walls_->build_families(fluid, solid);  // weights omega (1 - damage) V: after the damage sync
   fluid.pressure();
   sync_->fluid_state(fluid.points());
   // The wall acceleration is that of the last evaluation: points_.force is summed anew
   // by apply_loads, after this phase.
-  walls_->wall_pressures(fluid, points_);
+  walls_->wall_pressures(fluid, solid);
   if (fluid.reinitialise_density_now(step_)) {
     fluid.shepard_filter([this](Index i, double& m, double& v) { walls_->add_shepard_sums(i, m, v); });
     fluid.pressure();
-    walls_->wall_pressures(fluid, points_);
+    walls_->wall_pressures(fluid, solid);
   }
   // Two fused sweeps over the fluid families (fluid/fluid_fused_passes.hpp), the walls'
   // shares added before each finalisation.
   fluid.shape_gradient_and_viscosity_rates();
-  walls_->add_shape(fluid, points_);
+  walls_->add_shape(fluid, solid);
   fluid.finalize_shape();
   fluid.pressure();  // the surface clamp with this step's surface flags
-  walls_->add_velocity_gradient(fluid, points_);
+  walls_->add_velocity_gradient(fluid, solid);
   fluid.finalize_velocity_gradient();
   fluid.stress_and_viscosity_factors();
   fluid.momentum_and_viscosity();
-  walls_->forces(fluid, points_);
+  walls_->forces(fluid, solid);
   fluid.prescribe_inflow_forces();  // inflow points are not kicked (fluid_inflow.cpp)
 }
 
@@ -212,7 +215,12 @@ void Simulation<D>::apply_loads() {
     points_.force[i] = points_.internal_force[i] + rho * g - (c * rho) * points_.velocity[i];
   }
   boundaries_.add_body_forces(points_, step_);
-  if (fluid_ && !fluid_->empty()) walls_->add_reaction(points_);
+  if (fluid_ && !fluid_->empty()) {
+    if (wall_view_)
+      walls_->add_reaction(points_, serial_index_);  // the owned points' share of the whole
+    else
+      walls_->add_reaction(points_);
+  }
   if (crack_flow_) crack_flow_->add_loads(points_, points_.force);  // the crack's fluid on its faces
 }
 

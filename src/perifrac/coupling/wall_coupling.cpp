@@ -235,6 +235,14 @@ void WallCoupling<D>::add_reaction(PointStore<D>& solid) const {
 }
 
 template <int D>
+void WallCoupling<D>::add_reaction(PointStore<D>& solid, const std::vector<Index>& whole_of_local) const {
+  for (std::size_t i = 0; i < solid.owned; ++i) {
+    const auto w = static_cast<std::size_t>(whole_of_local[i]);
+    if (w < reaction_.size()) solid.force[i] += reaction_[w];
+  }
+}
+
+template <int D>
 long WallCoupling<D>::penetrations(const FluidSystem<D>& fluid, const PointStore<D>& solid,
                                    const std::vector<RegionPtr>& rigid_regions) const {
   const FluidPoints<D>& points = fluid.points();

@@ -67,6 +67,9 @@ class WallCoupling {
   void forces(FluidSystem<D>& fluid, const PointStore<D>& solid);
   // solid.force += the reaction force density of the last forces().
   void add_reaction(PointStore<D>& solid) const;
+  // The same for a rank's owned points when the walls read the whole solid (a distributed
+  // run, sync/whole_solid_view.hpp): point i takes the reaction of whole point whole_of_local[i].
+  void add_reaction(PointStore<D>& solid, const std::vector<Index>& whole_of_local) const;
   // The wall families of the last build_families(): partners index walls().
   const FluidFamily& families() const { return walls_.family(); }
   // A fluid point with a wall neighbour (of the last build_families()).
