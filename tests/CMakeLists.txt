@@ -175,8 +175,9 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
   add_test(NAME mpi_errors_collective
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_collective_error.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/plate_tension.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_errors)
-  # The fluid of points (every rank advances it whole; its walls read the whole solid's
-  # view, sync/whole_solid_view.hpp): the default example, the fluid-driven fracture whose
+  # The fluid of points (every rank holds it whole and sweeps its block of the families,
+  # sync/fluid_work_share.hpp; its walls read the whole solid's view,
+  # sync/whole_solid_view.hpp): the default example, the fluid-driven fracture whose
   # crack crosses the ranks; the dam break; the paper's KGD (fluid points injected into
   # the breaking rock); a checkpoint of the default example while the crack grows.
   add_test(NAME mpi_identity_fluid_fracture
@@ -190,6 +191,10 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
            COMMAND /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/kgd_injection.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_kgd_points 2,3,4
                    --set time.end_time=0.003)
+  add_test(NAME mpi_identity_borehole_3d  # 3D: the Shepard filter, the rock breaking (2,472 bonds)
+           COMMAND /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac>
+                   ${CMAKE_SOURCE_DIR}/examples/borehole_3d.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_borehole_3d 2,3,4
+                   --set time.steps=300)
   add_test(NAME mpi_checkpoint_fluid
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_restart.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/fluid_fracture.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart_fluid
@@ -208,6 +213,6 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
                        mpi_checkpoint_contact mpi_identity_self_contact
                        mpi_identity_kgd_crack_flow mpi_checkpoint_crack_flow mpi_identity_correspondence
                        mpi_identity_penny_crack_flow mpi_identity_fluid_fracture mpi_identity_dam_break
-                       mpi_identity_kgd_fluid_points mpi_checkpoint_fluid
+                       mpi_identity_kgd_fluid_points mpi_checkpoint_fluid mpi_identity_borehole_3d
                        PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 600)  # a deadlock fails, not hangs
 endif()

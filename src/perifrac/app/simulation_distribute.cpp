@@ -48,9 +48,11 @@ void Simulation<D>::distribute() {
   RankShare share = share_points({&bonds_, &precrack_cut_}, owner, comm.rank(), comm.size(), source_of);
   // The fluid of points is not divided: every rank advances it whole, as one rank does, its
   // walls reading the whole solid (sync/whole_solid_view.hpp).
-  if (fluid_ && !fluid_->empty())
+  if (fluid_ && !fluid_->empty()) {
+    fluid_->divide_work(comm);  // each rank sweeps its share of the families
     wall_view_ = std::make_unique<WholeSolidView<D>>(
         points_, std::vector<Index>(share.whole_of_local.begin(), share.whole_of_local.begin() + share.owned), comm);
+  }
   // The images' roots and reflections, renumbered (reflection_signs numbers the images of
   // the whole store).
   const std::vector<std::pair<Index, Index>> roots = mirrors_.roots();

@@ -2,6 +2,8 @@
 #include "perifrac/comm/communicator.hpp"
 
 #include <cstdlib>
+#include <limits>
+#include <stdexcept>
 #include <numeric>
 
 #ifdef PERIFRAC_MPI
@@ -139,6 +141,22 @@ std::vector<std::int64_t> Communicator::all_gather(const std::vector<std::int64_
   return all;
 }
 
+void Communicator::all_gather_rows(void* data, std::size_t row_bytes,
+                                   const std::vector<std::int64_t>& first_row) const {
+  if (!started_) return;
+  std::vector<int> counts(size_), offsets(size_);
+  for (int r = 0; r < size_; ++r) {
+    const std::int64_t bytes = (first_row[r + 1] - first_row[r]) * static_cast<std::int64_t>(row_bytes);
+    const std::int64_t offset = first_row[r] * static_cast<std::int64_t>(row_bytes);
+    if (offset + bytes > std::numeric_limits<int>::max())
+      throw std::length_error("all_gather_rows: more than 2 GiB in one array");
+    counts[r] = static_cast<int>(bytes);
+    offsets[r] = static_cast<int>(offset);
+  }
+  MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, data, counts.data(), offsets.data(), MPI_BYTE,
+                 MPI_COMM_WORLD);
+}
+
 void Communicator::exchange(const std::vector<int>& ranks, const std::vector<std::vector<char>>& sends,
                             std::vector<std::vector<char>>& receives) const {
   if (!started_ || ranks.empty()) return;
@@ -176,6 +194,7 @@ std::vector<std::vector<char>> Communicator::gather(const std::vector<char>& min
 std::vector<std::int64_t> Communicator::all_gather(const std::vector<std::int64_t>& mine) const {
   return mine;
 }
+void Communicator::all_gather_rows(void*, std::size_t, const std::vector<std::int64_t>&) const {}
 void Communicator::exchange(const std::vector<int>&, const std::vector<std::vector<char>>&,
                             std::vector<std::vector<char>>&) const {}
 void* Communicator::native() const { return nullptr; }

@@ -46,6 +46,10 @@ class Communicator {
   std::vector<std::vector<char>> gather(const std::vector<char>& mine) const;
   // Every rank receives every rank's values, in rank order.
   std::vector<std::int64_t> all_gather(const std::vector<std::int64_t>& mine) const;
+  // In place: rank r's rows [first_row[r], first_row[r + 1]) of `data` (rows of `row_bytes`
+  // bytes; first_row has size() + 1 entries) reach every rank (a replicated array whose rows
+  // the ranks compute in turn).
+  void all_gather_rows(void* data, std::size_t row_bytes, const std::vector<std::int64_t>& first_row) const;
   // Point to point with the neighbours: sends[k] goes to ranks[k], and receives[k] (already
   // sized by the caller) is filled from ranks[k].
   void exchange(const std::vector<int>& ranks, const std::vector<std::vector<char>>& sends,

@@ -128,6 +128,13 @@ void FluidSystem<D>::shape_gradient_and_viscosity_rates() {
   // The first of two fused sweeps over the families (fluid/fluid_fused_passes.hpp).
   accumulate_shape_gradient_and_viscosity_rates(points_, list_.family(), list_.weights(), material_,
                                                 fields_);
+  const FluidWorkShare& share = list_.share();
+  if (!share.divided()) return;
+  share.gather(fields_.shape);
+  share.gather(fields_.support_grad);
+  share.gather(fields_.support);
+  share.gather(fields_.grad_v);
+  if (has_artificial_viscosity(material_)) share.gather(fields_.av_phi);
 }
 
 template <int D>
@@ -149,6 +156,7 @@ void FluidSystem<D>::stress_and_viscosity_factors() {
 template <int D>
 void FluidSystem<D>::momentum_and_viscosity() {
   compute_momentum_and_viscosity(points_, list_.family(), list_.weights(), material_, gravity_, fields_);
+  list_.share().gather(fields_.force);
 }
 
 template <int D>
@@ -163,11 +171,14 @@ template <int D>
 void FluidSystem<D>::continuity_gradient(bool density_gradient) {
   // Families of y^n: the drift comes after (symplectic order, NOTES §3).
   accumulate_velocity_gradient(points_, list_.family(), list_.weights(), fields_, density_gradient);
+  list_.share().gather(fields_.grad_v);
+  if (density_gradient) list_.share().gather(fields_.grad_rho);
 }
 
 template <int D>
 void FluidSystem<D>::density_diffusion() {
   add_density_diffusion(points_, list_.family(), list_.weights(), material_, ref_, dx_, fields_);
+  if (material_.density_diffusion > 0) list_.share().gather(fields_.density_rate);
 }
 
 template <int D>

@@ -18,6 +18,7 @@
 #include "perifrac/fluid/fluid_timestep.hpp"
 #include "perifrac/model/field_registry.hpp"
 #include "perifrac/neighbors/fluid_neighbors.hpp"
+#include "perifrac/sync/fluid_work_share.hpp"
 
 namespace perifrac {
 
@@ -58,6 +59,13 @@ class FluidSystem {
   double time_step() const { return fluid_time_step(material_, dx_, material_.v_max, gravity_.norm()); }
   // Whether continuity also needs grad rho (shifting or density diffusion).
   bool needs_density_gradient() const { return material_.C_PST > 0 || material_.density_diffusion > 0; }
+
+  // A distributed run: every rank holds the whole fluid and sweeps its share of the families,
+  // the sweeps' results all-gathered after each (sync/fluid_work_share.hpp).
+  void divide_work(const Communicator& comm) {
+    list_.share_rows(FluidWorkShare(comm));
+    list_.invalidate();
+  }
 
   // --- Phases of the force evaluation, in the order the step plan calls them ---
   void update_families() { list_.update(points_.position); }
@@ -166,6 +174,7 @@ void FluidSystem<D>::shepard_filter(WallSums&& add_walls) {
     add_walls(static_cast<Index>(i), sm, sv);
     filtered[i] = sm / sv;
   }
+  list_.share().gather(filtered);  // the rows other ranks summed (their families are theirs)
   points_.density.swap(filtered);
   points_.update_volumes();
 }
@@ -183,6 +192,7 @@ void FluidSystem<D>::shift(double dt, Excluded&& excluded) {
       held.push_back(static_cast<Index>(i));
     }
   compute_shift(points_, list_.family(), material_, dx_, dt, material_.v_max, fields_);
+  list_.share().gather(fields_.shift);
   apply_shift(points_, fields_);
   for (const Index i : held) points_.flags[i] &= static_cast<std::uint8_t>(~kFluidNoShift);
 }

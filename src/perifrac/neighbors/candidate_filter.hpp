@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <omp.h>
@@ -82,8 +83,12 @@ template <int D>
 template <int D>
 void filter_candidates(const std::vector<Vec<D>>& query, const std::vector<Vec<D>>& target,
                        const FluidFamily& candidates, double radius, double inv_width2,
-                       FluidFamily& family, std::vector<double>& weight, CandidateScratch& scratch) {
+                       FluidFamily& family, std::vector<double>& weight, CandidateScratch& scratch,
+                       std::pair<long, long> rows = {0, -1}) {
   const long n = static_cast<long>(candidates.points());
+  // Only rows [first, last) are filtered (a rank's share of the sweeps, fluid_work_share.hpp);
+  // the others stay empty.
+  const long first = rows.first, last = rows.second < 0 ? n : rows.second;
   const double r2_max = radius * radius;
   static_assert(sizeof(Vec<D>) == D * sizeof(double));
   const double* yt = reinterpret_cast<const double*>(target.data());
@@ -95,6 +100,10 @@ void filter_candidates(const std::vector<Vec<D>>& query, const std::vector<Vec<D
   offset[0] = 0;
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
+    if (i < first || i >= last) {
+      offset[i + 1] = 0;
+      continue;
+    }
     const Vec<D> yi = yq[i];
     std::int64_t kept = 0;
 #pragma omp simd reduction(+ : kept)
@@ -116,6 +125,7 @@ void filter_candidates(const std::vector<Vec<D>>& query, const std::vector<Vec<D
     double* row = scratch.row.data() + static_cast<std::size_t>(omp_get_thread_num()) * widest;
 #pragma omp for schedule(static)
     for (long i = 0; i < n; ++i) {
+      if (i < first || i >= last) continue;
       const Vec<D> yi = yq[i];
       const std::int64_t begin = coff[i], count = coff[i + 1] - begin;
 #pragma omp simd

@@ -38,6 +38,7 @@ void FluidVerletList<D>::rebuild(const std::vector<Vec<D>>& positions) {
     candidates_.offset.assign(1, 0);
     candidates_.partner.clear();
   }
+  share_.balance(candidates_.offset);  // a distributed run: each rank's block of rows
   built_at_ = positions;
   valid_ = true;
   ++builds_;
@@ -46,7 +47,7 @@ void FluidVerletList<D>::rebuild(const std::vector<Vec<D>>& positions) {
 template <int D>
 void FluidVerletList<D>::filter(const std::vector<Vec<D>>& positions) {
   filter_candidates<D>(positions, positions, candidates_, horizon_, inv_width2_, family_, weights_,
-                       scratch_);
+                       scratch_, share_.rows(static_cast<long>(positions.size())));
 }
 
 template <int D>
