@@ -176,7 +176,7 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_collective_error.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/plate_tension.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_errors)
   # The fluid of points (every rank holds it whole and sweeps its block of the families,
-  # sync/fluid_work_share.hpp; its walls read the whole solid's view,
+  # comm/row_share.hpp; its walls read the whole solid's view,
   # sync/whole_solid_view.hpp): the default example, the fluid-driven fracture whose
   # crack crosses the ranks; the dam break; the paper's KGD (fluid points injected into
   # the breaking rock); a checkpoint of the default example while the crack grows.

@@ -128,7 +128,7 @@ void FluidSystem<D>::shape_gradient_and_viscosity_rates() {
   // The first of two fused sweeps over the families (fluid/fluid_fused_passes.hpp).
   accumulate_shape_gradient_and_viscosity_rates(points_, list_.family(), list_.weights(), material_,
                                                 fields_);
-  const FluidWorkShare& share = list_.share();
+  const RowShare& share = list_.share();
   if (!share.divided()) return;
   share.gather(fields_.shape);
   share.gather(fields_.support_grad);

@@ -18,7 +18,7 @@
 #include "perifrac/fluid/fluid_timestep.hpp"
 #include "perifrac/model/field_registry.hpp"
 #include "perifrac/neighbors/fluid_neighbors.hpp"
-#include "perifrac/sync/fluid_work_share.hpp"
+#include "perifrac/comm/row_share.hpp"
 
 namespace perifrac {
 
@@ -61,9 +61,9 @@ class FluidSystem {
   bool needs_density_gradient() const { return material_.C_PST > 0 || material_.density_diffusion > 0; }
 
   // A distributed run: every rank holds the whole fluid and sweeps its share of the families,
-  // the sweeps' results all-gathered after each (sync/fluid_work_share.hpp).
+  // the sweeps' results all-gathered after each (comm/row_share.hpp).
   void divide_work(const Communicator& comm) {
-    list_.share_rows(FluidWorkShare(comm));
+    list_.share_rows(RowShare(comm));
     list_.invalidate();
   }
 

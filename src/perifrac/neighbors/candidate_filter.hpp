@@ -86,7 +86,7 @@ void filter_candidates(const std::vector<Vec<D>>& query, const std::vector<Vec<D
                        FluidFamily& family, std::vector<double>& weight, CandidateScratch& scratch,
                        std::pair<long, long> rows = {0, -1}) {
   const long n = static_cast<long>(candidates.points());
-  // Only rows [first, last) are filtered (a rank's share of the sweeps, fluid_work_share.hpp);
+  // Only rows [first, last) are filtered (a rank's share of the sweeps, row_share.hpp);
   // the others stay empty.
   const long first = rows.first, last = rows.second < 0 ? n : rows.second;
   const double r2_max = radius * radius;

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "perifrac/core/types.hpp"
-#include "perifrac/sync/fluid_work_share.hpp"
+#include "perifrac/comm/row_share.hpp"
 
 namespace perifrac {
 
@@ -58,10 +58,10 @@ class FluidVerletList {
   // Why: pairs of a lattice lie exactly on the horizon, and a list filtered anew drops and
   // takes them back as the points move by round-off-sized amounts, a force that jumps.
   void fix_pairs() { fixed_pairs_ = true; }
-  // A distributed run: the filter keeps only this rank's rows (sync/fluid_work_share.hpp).
-  void share_rows(const FluidWorkShare& share) { share_ = share; }
+  // A distributed run: the filter keeps only this rank's rows (comm/row_share.hpp).
+  void share_rows(const RowShare& share) { share_ = share; }
   // The blocks of the last rebuild (the sweeps' gathers use them).
-  const FluidWorkShare& share() const { return share_; }
+  const RowShare& share() const { return share_; }
 
   const FluidFamily& family() const { return family_; }
   const FluidFamily& candidates() const { return candidates_; }
@@ -100,7 +100,7 @@ class FluidVerletList {
   FluidFamily family_;
   std::vector<double> weights_;
   CandidateScratch scratch_;
-  FluidWorkShare share_;
+  RowShare share_;
 };
 
 }  // namespace perifrac

@@ -1,13 +1,13 @@
 #pragma once
-// The fluid's family sweeps divided among the ranks of a distributed run, while every rank
-// holds the whole fluid (docs/parallel.md). Each rank sweeps the families of one block of
-// consecutive points only: its Verlet filter keeps only those rows (the others stay empty,
-// so the sweeps pass over them at no cost), and after each sweep the rows it wrote are
-// all-gathered, so that every rank again holds every point's values, the bits their
-// sweeping rank computed. A point's sums are the one-rank run's, whichever rank sums them.
-// The blocks are balanced by candidate bonds at every Verlet rebuild (the candidates are the
-// same on every rank, so are the blocks). On one rank (the default) every row is this
-// rank's and the gathers do nothing.
+// A replicated array's rows divided among the ranks of a distributed run: each rank
+// computes one block of consecutive rows, then the blocks are all-gathered in place, so that
+// every rank again holds every row, the bits of the rank that computed it. Used by the fluid
+// of points, which every rank holds whole (docs/parallel.md): a rank's Verlet filter keeps
+// only its block's families (the others stay empty, so the sweeps pass over them at no
+// cost), and after each sweep the rows it wrote are gathered; a point's sums are the
+// one-rank run's, whichever rank sums them. The blocks are balanced by candidate bonds at
+// every Verlet rebuild (the candidates are the same on every rank, so are the blocks). On
+// one rank (the default) every row is this rank's and the gathers do nothing.
 #include <cstdint>
 #include <stdexcept>
 #include <utility>
@@ -22,10 +22,10 @@ namespace perifrac {
 std::vector<std::int64_t> balanced_row_blocks(const std::vector<std::int64_t>& offset, int ranks,
                                               std::int64_t row_cost);
 
-class FluidWorkShare {
+class RowShare {
  public:
-  FluidWorkShare() = default;
-  explicit FluidWorkShare(const Communicator& comm) : comm_(&comm) {}
+  RowShare() = default;
+  explicit RowShare(const Communicator& comm) : comm_(&comm) {}
 
   bool divided() const { return comm_ && comm_->distributed(); }
   // Blocks of the rows `offset` (a CSR of n rows: offset has n + 1 entries) with about the

@@ -1,4 +1,4 @@
-#include "perifrac/sync/fluid_work_share.hpp"
+#include "perifrac/comm/row_share.hpp"
 
 namespace perifrac {
 
@@ -19,7 +19,7 @@ std::vector<std::int64_t> balanced_row_blocks(const std::vector<std::int64_t>& o
   return first;
 }
 
-void FluidWorkShare::balance(const std::vector<std::int64_t>& offset) {
+void RowShare::balance(const std::vector<std::int64_t>& offset) {
   if (divided()) first_ = balanced_row_blocks(offset, comm_->size(), kRowCost);
 }
 
