@@ -200,7 +200,7 @@ void Simulation<D>::fluid_forces() {
   fluid.stress_and_viscosity_factors();
   fluid.momentum_and_viscosity();
   walls_->forces(fluid, solid);
-  fluid.prescribe_inflow_forces();  // inflow points are not kicked (fluid_inflow.cpp)
+  fluid.finish_forces();  // inflow points are not kicked (fluid_inflow.cpp)
 }
 
 template <int D>

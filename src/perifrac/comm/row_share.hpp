@@ -44,6 +44,16 @@ class RowShare {
     check(static_cast<long>(field.size()));
     comm_->all_gather_rows(field.data(), sizeof(T), first_);
   }
+  // The same for a field with an entry per bond of a CSR over the points (`offset`): every
+  // rank's rows' bonds.
+  template <typename T>
+  void gather_bonds(std::vector<T>& field, const std::vector<std::int64_t>& offset) const {
+    if (!divided() || offset.empty()) return;  // no CSR yet: nothing to gather
+    check(static_cast<long>(offset.size()) - 1);
+    std::vector<std::int64_t> first(first_.size());
+    for (std::size_t r = 0; r < first_.size(); ++r) first[r] = offset[static_cast<std::size_t>(first_[r])];
+    comm_->all_gather_rows(field.data(), sizeof(T), first);
+  }
 
  private:
   static constexpr std::int64_t kRowCost = 8;

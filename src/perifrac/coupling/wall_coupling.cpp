@@ -128,9 +128,9 @@ template <int D>
 void WallCoupling<D>::add_shape(FluidSystem<D>& fluid, const PointStore<D>&) const {
   const FluidPoints<D>& points = fluid.points();
   FluidFields<D>& fields = fluid.fields();
-  const long n = static_cast<long>(points.size());
+  const auto [first, last] = fluid.rows();  // this rank's block (FluidSystem gathers the rest)
 #pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i)
+  for (long i = first; i < last; ++i)
     for (std::int64_t k = offset()[i]; k < offset()[i + 1]; ++k) {
       const Vec<D> Y = wall_y_[partner()[k]] - points.position[i];
       const double wv = wall_weight_[k];
@@ -152,10 +152,10 @@ void WallCoupling<D>::add_velocity_gradient(FluidSystem<D>& fluid, const PointSt
                                             bool density_gradient) const {
   const FluidPoints<D>& points = fluid.points();
   FluidFields<D>& fields = fluid.fields();
-  const long n = static_cast<long>(points.size());
+  const auto [first, last] = fluid.rows();  // this rank's block (FluidSystem gathers the rest)
   const bool walls_rho = density_gradient && wall_rho_.size() == samples_.size();
 #pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i)
+  for (long i = first; i < last; ++i)
     for (std::int64_t k = offset()[i]; k < offset()[i + 1]; ++k) {
       const Index w = partner()[k];
       const Vec<D> Y = wall_y_[w] - points.position[i];
@@ -182,10 +182,10 @@ template <int D>
 void WallCoupling<D>::forces(FluidSystem<D>& fluid, const PointStore<D>& solid) {
   const FluidPoints<D>& points = fluid.points();
   FluidFields<D>& fields = fluid.fields();
-  const long n = static_cast<long>(points.size());
+  const auto [first, last] = fluid.rows();  // this rank's block (FluidSystem gathers the rest)
   const double rep = material_.C_RF * material_.c0 * material_.c0 * (2.0 / 3.0);
 #pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
+  for (long i = first; i < last; ++i) {
     Vec<D> sum = Vec<D>::Zero();
     for (std::int64_t k = offset()[i]; k < offset()[i + 1]; ++k) {
       const Index w = partner()[k];
@@ -208,6 +208,7 @@ void WallCoupling<D>::forces(FluidSystem<D>& fluid, const PointStore<D>& solid) 
     }
     fields.force[i] += sum;
   }
+  fluid.row_share().gather_bonds(wall_pair_force_, offset());  // the reaction sums every block's pairs
   // The reaction on each solid point: each wall point's pairs gathered over its transposed
   // wall family (ascending fluid index, as the serial scatter summed it), then added to the
   // point it moves with (itself, on the fluid's lattice: the same sum as before).

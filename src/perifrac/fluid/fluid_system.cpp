@@ -128,22 +128,26 @@ void FluidSystem<D>::shape_gradient_and_viscosity_rates() {
   // The first of two fused sweeps over the families (fluid/fluid_fused_passes.hpp).
   accumulate_shape_gradient_and_viscosity_rates(points_, list_.family(), list_.weights(), material_,
                                                 fields_);
-  const RowShare& share = list_.share();
-  if (!share.divided()) return;
-  share.gather(fields_.shape);
-  share.gather(fields_.support_grad);
-  share.gather(fields_.support);
-  share.gather(fields_.grad_v);
-  if (has_artificial_viscosity(material_)) share.gather(fields_.av_phi);
 }
 
+// A distributed run: the rows of every rank's block (its families' sums and its walls'),
+// gathered before the first read at a partner or of the whole.
 template <int D>
 void FluidSystem<D>::finalize_shape() {
+  const RowShare& share = list_.share();
+  if (share.divided()) {
+    share.gather(fields_.shape);
+    share.gather(fields_.support_grad);
+    share.gather(fields_.support);
+    if (has_artificial_viscosity(material_)) share.gather(fields_.av_phi);
+  }
   finalize_shape_tensors(points_, material_, ref_, fields_);
 }
 
 template <int D>
 void FluidSystem<D>::finalize_velocity_gradient(bool density_gradient) {
+  list_.share().gather(fields_.grad_v);
+  if (density_gradient) list_.share().gather(fields_.grad_rho);
   perifrac::finalize_velocity_gradient(points_, fields_, density_gradient);
 }
 
@@ -156,7 +160,6 @@ void FluidSystem<D>::stress_and_viscosity_factors() {
 template <int D>
 void FluidSystem<D>::momentum_and_viscosity() {
   compute_momentum_and_viscosity(points_, list_.family(), list_.weights(), material_, gravity_, fields_);
-  list_.share().gather(fields_.force);
 }
 
 template <int D>
@@ -171,8 +174,6 @@ template <int D>
 void FluidSystem<D>::continuity_gradient(bool density_gradient) {
   // Families of y^n: the drift comes after (symplectic order, NOTES §3).
   accumulate_velocity_gradient(points_, list_.family(), list_.weights(), fields_, density_gradient);
-  list_.share().gather(fields_.grad_v);
-  if (density_gradient) list_.share().gather(fields_.grad_rho);
 }
 
 template <int D>
@@ -229,7 +230,8 @@ void FluidSystem<D>::drain(double dt) {
 // it back) would see a piston that recoils from the fluid it pushes; the tube then failed
 // to compress (0.06 % density rise where the piston had swept 1.8 % of the volume).
 template <int D>
-void FluidSystem<D>::prescribe_inflow_forces() {
+void FluidSystem<D>::finish_forces() {
+  list_.share().gather(fields_.force);  // every rank's block (its families' and walls' sums)
   if (inflow_.empty()) return;
   for (std::size_t i = 0; i < points_.size(); ++i)
     if (points_.flags[i] & kFluidPrescribed) fields_.force[i] = Vec<D>::Zero();

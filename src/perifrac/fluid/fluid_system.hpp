@@ -92,7 +92,12 @@ class FluidSystem {
   void finalize_velocity_gradient(bool density_gradient = false);
   void stress_and_viscosity_factors();
   void momentum_and_viscosity();
-  void prescribe_inflow_forces();  // zero force on prescribed points: they keep the inflow velocity
+  // The forces of every rank's block gathered (a distributed run); zero force on prescribed
+  // points: they keep the inflow velocity.
+  void finish_forces();
+  // This rank's block of the points (every point on one rank): the walls' terms sweep it.
+  std::pair<long, long> rows() const { return list_.share().rows(static_cast<long>(points_.size())); }
+  const RowShare& row_share() const { return list_.share(); }
 
   // --- Phases of the advance (symplectic Euler) ---
   void kick(double dt);
