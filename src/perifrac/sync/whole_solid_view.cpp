@@ -10,7 +10,11 @@ template <int D>
 WholeSolidView<D>::WholeSolidView(const PointStore<D>& whole, std::vector<Index> owned_whole,
                                   const Communicator& comm)
     : comm_(comm), view_(whole), owned_whole_(std::move(owned_whole)) {
-  // The walls read kinematics, flags, volume, density and damage: the bond state stays out.
+  // The walls read kinematics, flags, volume, density and damage (and the held fluid the
+  // reference positions): the identity and the bond state stay out.
+  view_.global_id = {};
+  view_.body = {};
+  view_.material = {};
   view_.internal_force = {};
   view_.dilatation = {};
   view_.weighted_volume = {};
