@@ -195,12 +195,20 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
            COMMAND /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/borehole_3d.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_borehole_3d 2,3,4
                    --set time.steps=300)
+  # The paper's Sneddon loading: water held at 17.5 MPa against the crack face of the
+  # quarter model (validation/sneddon_crack's fluid variant at CI size, static solver); its
+  # walls include the mirror images of the whole solid, which the view remakes.
+  add_test(NAME mpi_identity_sneddon_fluid
+           COMMAND /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac>
+                   ${CMAKE_SOURCE_DIR}/validation/sneddon_crack/case.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_sneddon_fluid
+                   2,3,4 "--set" "boundary_conditions=[]" "--set" "discretization.spacing=0.1"
+                   "--set" "fluids=[{name: water, region: {box: {min: [-0.6, -0.6], max: [1.0, 0]}}, rho0: 998, sound_speed: 1500, tait_exponent: 7, hold_pressure: 17.5e6, C_RF: 0.01}]")
   add_test(NAME mpi_checkpoint_fluid
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_restart.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/fluid_fracture.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart_fluid
                    10000 8000 3:2 1:3)
-  # What is refused: a fluid of points beside symmetry planes (the walls would read mirror
-  # images of the whole solid that no rank makes).
+  # What is refused: a fluid of points beside symmetry planes in a dynamic run (the walls
+  # would read the mirror images' accelerations, which only the one-rank store computes).
   add_test(NAME mpi_refuses_fluid
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_refusal.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/dam_break_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_refusal
@@ -214,5 +222,6 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
                        mpi_identity_kgd_crack_flow mpi_checkpoint_crack_flow mpi_identity_correspondence
                        mpi_identity_penny_crack_flow mpi_identity_fluid_fracture mpi_identity_dam_break
                        mpi_identity_kgd_fluid_points mpi_checkpoint_fluid mpi_identity_borehole_3d
+                       mpi_identity_sneddon_fluid
                        PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 600)  # a deadlock fails, not hangs
 endif()

@@ -25,7 +25,7 @@ PointStore<2> whole_store(std::size_t n) {
 TEST(WholeSolidView, OwnedPointsLandAtTheirWholeIndicesBitForBit) {
   const PointStore<2> whole = whole_store(4);
   const std::vector<Index> owned_whole = {2, 0, 3, 1};  // local point k is whole point owned_whole[k]
-  WholeSolidView<2> view(whole, owned_whole, Communicator::world());
+  WholeSolidView<2> view(whole, MirrorLayers<2>(), owned_whole, Communicator::world());
   PointStore<2> local = whole_store(4);
   for (std::size_t k = 0; k < 4; ++k) {
     const double tag = 0.1 + static_cast<double>(owned_whole[k]);
@@ -53,7 +53,7 @@ TEST(WholeSolidView, OwnedPointsLandAtTheirWholeIndicesBitForBit) {
 
 TEST(WholeSolidView, RefusesSharesThatDoNotCoverTheWholeStore) {
   const PointStore<2> whole = whole_store(4);
-  EXPECT_THROW(WholeSolidView<2>(whole, {0, 1, 2}, Communicator::world()), std::logic_error);
+  EXPECT_THROW(WholeSolidView<2>(whole, MirrorLayers<2>(), {0, 1, 2}, Communicator::world()), std::logic_error);
 }
 
 }  // namespace

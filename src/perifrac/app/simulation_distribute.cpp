@@ -24,12 +24,14 @@ void refuse_undistributed_features(const CaseSpec& spec, int ranks) {
                                  "on one rank, with OpenMP threads (--threads)",
                                  what, ranks));
   };
-  // A fluid of points beside symmetry planes: its walls would read the whole solid's
-  // mirror images, which no rank makes (each makes those its bonds reach).
-  if (!spec.symmetry_planes.empty())
+  // A fluid of points beside symmetry planes in a dynamic run: its walls would read the
+  // mirror images' accelerations, which only the one-rank store computes (the whole
+  // solid's view remakes their positions and velocities; a static run's walls are at rest).
+  if (!spec.symmetry_planes.empty() && spec.time.solver != SolverKind::static_relaxation)
     for (std::size_t f = 0; f < spec.fluids.size(); ++f)
       if (spec.fluids[f].region)
-        refuse("symmetry_planes", fmt::format("a fluid of points (fluids[{}].region) beside symmetry planes", f));
+        refuse("symmetry_planes",
+               fmt::format("a fluid of points (fluids[{}].region) beside symmetry planes in a dynamic run", f));
 }
 
 }  // namespace
@@ -45,13 +47,14 @@ void Simulation<D>::distribute() {
     source_of.assign(points_.size(), -1);
     for (const auto& [image, source] : mirrors_.sources()) source_of[image] = source;
   }
+  const MirrorLayers<D> whole_mirrors = fluid_ && !fluid_->empty() ? mirrors_ : MirrorLayers<D>();
   RankShare share = share_points({&bonds_, &precrack_cut_}, owner, comm.rank(), comm.size(), source_of);
   // The fluid of points is not divided: every rank advances it whole, as one rank does, its
   // walls reading the whole solid (sync/whole_solid_view.hpp).
   if (fluid_ && !fluid_->empty()) {
     fluid_->divide_work(comm);  // each rank sweeps its share of the families
     wall_view_ = std::make_unique<WholeSolidView<D>>(
-        points_, std::vector<Index>(share.whole_of_local.begin(), share.whole_of_local.begin() + share.owned), comm);
+        points_, whole_mirrors, std::vector<Index>(share.whole_of_local.begin(), share.whole_of_local.begin() + share.owned), comm);
   }
   // The images' roots and reflections, renumbered (reflection_signs numbers the images of
   // the whole store).

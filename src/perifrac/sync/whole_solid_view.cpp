@@ -7,9 +7,9 @@
 namespace perifrac {
 
 template <int D>
-WholeSolidView<D>::WholeSolidView(const PointStore<D>& whole, std::vector<Index> owned_whole,
-                                  const Communicator& comm)
-    : comm_(comm), view_(whole), owned_whole_(std::move(owned_whole)) {
+WholeSolidView<D>::WholeSolidView(const PointStore<D>& whole, MirrorLayers<D> mirrors,
+                                  std::vector<Index> owned_whole, const Communicator& comm)
+    : comm_(comm), view_(whole), mirrors_(std::move(mirrors)), owned_whole_(std::move(owned_whole)) {
   // The walls read kinematics, flags, volume, density and damage (and the held fluid the
   // reference positions): the identity and the bond state stay out.
   view_.global_id = {};
@@ -54,6 +54,8 @@ void WholeSolidView<D>::gather(const PointStore<D>& local, bool all_motion) {
     for (int d = 0; d < D; ++d) view_.force[w][d] = take();
     view_.damage[w] = take();
   }
+  if (all_motion) mirrors_.update_positions(view_);
+  mirrors_.update_velocities(view_);
 }
 
 template class WholeSolidView<2>;

@@ -6,9 +6,13 @@
 // is that copy: made from the whole store at set-up (before each rank keeps its share), it
 // takes every rank's owned points' motion by one all-gather at each of the two moments
 // the walls read it: the velocities before the advance's wall terms, and the positions,
-// velocities, damage and forces before the force evaluation's.
+// velocities, damage and forces before the force evaluation's. Mirror images take their
+// sources' reflected positions and velocities, as on one rank; their damage is their
+// roots' (the walls read it there) and their forces are not refreshed (Simulation lets
+// only a static run, whose walls are at rest, hold a fluid of points beside symmetry planes).
 #include <vector>
 
+#include "perifrac/bc/mirror_layers.hpp"
 #include "perifrac/comm/communicator.hpp"
 #include "perifrac/model/point_store.hpp"
 
@@ -17,9 +21,12 @@ namespace perifrac {
 template <int D>
 class WholeSolidView {
  public:
-  // `whole`: the whole store (no mirror images); `owned_whole`: the whole-store index of
-  // each of this rank's owned points, in its local order. Collective.
-  WholeSolidView(const PointStore<D>& whole, std::vector<Index> owned_whole, const Communicator& comm);
+  // `whole`: the whole store, its real points [0, owned) and its mirror images after, which
+  // `mirrors` (the whole store's layers) remakes from their sources at each refresh;
+  // `owned_whole`: the whole-store index of each of this rank's owned points, in its local
+  // order. Collective.
+  WholeSolidView(const PointStore<D>& whole, MirrorLayers<D> mirrors, std::vector<Index> owned_whole,
+                 const Communicator& comm);
 
   const PointStore<D>& store() const { return view_; }
   // Collective: every rank's owned velocities into the view.
@@ -34,6 +41,7 @@ class WholeSolidView {
 
   const Communicator& comm_;
   PointStore<D> view_;
+  MirrorLayers<D> mirrors_;
   std::vector<Index> owned_whole_;      // this rank's owned points, in local order
   std::vector<Index> whole_of_record_;  // every rank's owned points, in rank order
 };
