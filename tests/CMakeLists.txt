@@ -203,6 +203,17 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
                    ${CMAKE_SOURCE_DIR}/validation/sneddon_crack/case.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_sneddon_fluid
                    2,3,4 "--set" "boundary_conditions=[]" "--set" "discretization.spacing=0.1"
                    "--set" "fluids=[{name: water, region: {box: {min: [-0.6, -0.6], max: [1.0, 0]}}, rho0: 998, sound_speed: 1500, tait_exponent: 7, hold_pressure: 17.5e6, C_RF: 0.01}]")
+  # Contact and the fluid together: validation/sandstone_injection's CI variant (the rock,
+  # the steel tube in contact with it, the oil in the borehole), its first 60 steps.
+  file(STRINGS ${CMAKE_SOURCE_DIR}/validation/sandstone_injection/ci_overrides.txt sandstone_ci_sets)
+  set(sandstone_ci_args)
+  foreach(assignment IN LISTS sandstone_ci_sets)
+    list(APPEND sandstone_ci_args --set ${assignment})
+  endforeach()
+  add_test(NAME mpi_identity_sandstone_ci
+           COMMAND /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac>
+                   ${CMAKE_SOURCE_DIR}/validation/sandstone_injection/case.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_sandstone_ci 2 ${sandstone_ci_args} --set time.steps=60)
   add_test(NAME mpi_checkpoint_fluid
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_restart.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/fluid_fracture.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart_fluid
@@ -222,6 +233,6 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
                        mpi_identity_kgd_crack_flow mpi_checkpoint_crack_flow mpi_identity_correspondence
                        mpi_identity_penny_crack_flow mpi_identity_fluid_fracture mpi_identity_dam_break
                        mpi_identity_kgd_fluid_points mpi_checkpoint_fluid mpi_identity_borehole_3d
-                       mpi_identity_sneddon_fluid
+                       mpi_identity_sneddon_fluid mpi_identity_sandstone_ci
                        PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 600)  # a deadlock fails, not hangs
 endif()
