@@ -203,8 +203,10 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
                    ${CMAKE_SOURCE_DIR}/validation/sneddon_crack/case.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_sneddon_fluid
                    2,3,4 "--set" "boundary_conditions=[]" "--set" "discretization.spacing=0.1"
                    "--set" "fluids=[{name: water, region: {box: {min: [-0.6, -0.6], max: [1.0, 0]}}, rho0: 998, sound_speed: 1500, tait_exponent: 7, hold_pressure: 17.5e6, C_RF: 0.01}]")
-  # Contact and the fluid together: validation/sandstone_injection's CI variant (the rock,
-  # the steel tube in contact with it, the oil in the borehole), its first 60 steps.
+  # The sandstone case's set-up under MPI: validation/sandstone_injection's CI variant (the
+  # rock, the steel tube, contact enabled between them, the oil in the borehole, the in-situ
+  # confinement), its first 60 steps (no contact pair acts yet: contact forces with ranks
+  # are the contact tests' above).
   file(STRINGS ${CMAKE_SOURCE_DIR}/validation/sandstone_injection/ci_overrides.txt sandstone_ci_sets)
   set(sandstone_ci_args)
   foreach(assignment IN LISTS sandstone_ci_sets)
