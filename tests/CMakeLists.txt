@@ -89,7 +89,7 @@ add_test(NAME example_whole_run_correspondence_plate
 set_tests_properties(example_whole_run_correspondence_plate PROPERTIES LABELS examples TIMEOUT 300)
 
 # Distributed runs (issue 21): bit-identical to one rank at 2, 3 and 4 ranks (oversubscribed
-# on this 2-core machine: correctness, not speed), and refusals of what is not distributed.
+# on this 2-core machine: correctness, not speed).
 find_program(PERIFRAC_MPIRUN mpirun)
 if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
   set(rank_identity ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_identity.py)
@@ -220,13 +220,13 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_restart.py $<TARGET_FILE:perifrac>
                    ${CMAKE_SOURCE_DIR}/examples/fluid_fracture.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart_fluid
                    10000 8000 3:2 1:3)
-  # What is refused: a fluid of points beside symmetry planes in a dynamic run (the walls
-  # would read the mirror images' accelerations, which only the one-rank store computes).
-  add_test(NAME mpi_refuses_fluid
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_refusal.py $<TARGET_FILE:perifrac>
-                   ${CMAKE_SOURCE_DIR}/examples/dam_break_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_refusal
-                   symmetry_planes "--set" "symmetry_planes=[{axis: x, position: 0}]")
-  set_tests_properties(mpi_identity_plate_crack mpi_identity_lammps_cube mpi_refuses_fluid
+  # A dynamic fluid of points beside a symmetry plane: the floor's mirror images are walls
+  # of the water, accelerating as their roots reflected.
+  add_test(NAME mpi_identity_fluid_symmetry_plane
+           COMMAND /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/mpi/cases/fluid_beside_symmetry_plane.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_fluid_symmetry 2,3,4)
+  set_tests_properties(mpi_identity_plate_crack mpi_identity_lammps_cube mpi_identity_fluid_symmetry_plane
                        mpi_checkpoint_other_rank_count mpi_checkpoint_bilinear_law
                        mpi_identity_sneddon_static mpi_checkpoint_static_mirrors
                        mpi_overwrite_removes_pieces mpi_errors_collective

@@ -145,7 +145,7 @@ void Simulation<D>::build_fluid() {
   options.mirror_walls = spec_.coupling.mirror_walls;
   options.walls_at_rest = spec_.time.solver == SolverKind::static_relaxation;
   walls_ = std::make_unique<WallCoupling<D>>(*fluid_, options);
-  walls_->set_mirror_roots(mirrors_.roots());
+  walls_->set_mirror_roots(mirrors_.roots(), mirrors_.reflection_signs());
   const LatticeFrame fluid_frame{spec_.fluid_spacing(), spec_.fluid_lattice_angle(),
                                  spec_.fluid_lattice_origin()};
   std::vector<RegionPtr> body_regions;

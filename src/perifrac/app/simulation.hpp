@@ -140,8 +140,8 @@ class Simulation {
   void build_points();
   void build_fluid();
   // A distributed run: partitions the whole store and keeps this rank's share, its bonds,
-  // boundary lists and halo (simulation_distribute.cpp). Refuses what does not run
-  // distributed yet.
+  // boundary lists and halo, and with a fluid of points the whole solid's view its walls
+  // read (simulation_distribute.cpp).
   void distribute();
   // The collective end of a check: when any rank found `problem`, every rank throws the
   // NumericalError of the rank whose problem comes first in the whole store's order

@@ -13,33 +13,9 @@
 
 namespace perifrac {
 
-namespace {
-
-// What a distributed run cannot hold yet: each refused with its key (exit 2), so that a
-// user learns it before the set-up, not from a wrong result.
-void refuse_undistributed_features(const CaseSpec& spec, int ranks) {
-  const auto refuse = [&](const std::string& key, const std::string& what) {
-    throw InputError(spec.file, 0, 0, key,
-                     fmt::format("{} does not run on several ranks yet (this run has {}): run it "
-                                 "on one rank, with OpenMP threads (--threads)",
-                                 what, ranks));
-  };
-  // A fluid of points beside symmetry planes in a dynamic run: its walls would read the
-  // mirror images' accelerations, which only the one-rank store computes (the whole
-  // solid's view remakes their positions and velocities; a static run's walls are at rest).
-  if (!spec.symmetry_planes.empty() && spec.time.solver != SolverKind::static_relaxation)
-    for (std::size_t f = 0; f < spec.fluids.size(); ++f)
-      if (spec.fluids[f].region)
-        refuse("symmetry_planes",
-               fmt::format("a fluid of points (fluids[{}].region) beside symmetry planes in a dynamic run", f));
-}
-
-}  // namespace
-
 template <int D>
 void Simulation<D>::distribute() {
   const Communicator& comm = Communicator::world();
-  refuse_undistributed_features(spec_, comm.size());
   whole_points_ = static_cast<long>(points_.size());
   const std::vector<int> owner = partition_points(points_, bonds_, comm);
   std::vector<Index> source_of;  // mirror images: their immediate sources

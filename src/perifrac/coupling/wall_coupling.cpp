@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "perifrac/core/resize_with_slack.hpp"
 #include "perifrac/fluid/equation_of_state.hpp"
@@ -28,11 +29,19 @@ WallCoupling<D>::WallCoupling(const FluidSystem<D>& fluid, WallCouplingOptions o
              options.mirror_walls ? 0.5 * fluid.spacing() : 0.0) {}
 
 template <int D>
-void WallCoupling<D>::set_mirror_roots(const std::vector<std::pair<Index, Index>>& roots) {
+void WallCoupling<D>::set_mirror_roots(const std::vector<std::pair<Index, Index>>& roots,
+                                       const std::vector<Vec<D>>& signs) {
+  if (signs.size() != roots.size()) throw std::logic_error("wall coupling: one reflection per mirror image");
   root_of_.clear();
-  for (const auto& [image, root] : roots) {
-    if (root_of_.size() <= static_cast<std::size_t>(image)) root_of_.resize(image + 1, -1);
+  sign_of_.clear();
+  for (std::size_t k = 0; k < roots.size(); ++k) {
+    const auto [image, root] = roots[k];
+    if (root_of_.size() <= static_cast<std::size_t>(image)) {
+      root_of_.resize(image + 1, -1);
+      sign_of_.resize(image + 1, Vec<D>::Ones());
+    }
     root_of_[image] = root;
+    sign_of_[image] = signs[k];
   }
   walls_.invalidate();
 }
@@ -103,7 +112,15 @@ void WallCoupling<D>::wall_pressures(const FluidSystem<D>& fluid, const PointSto
     // plan evaluates the fluid before the solid's loads are summed anew).
     const Index ps = parent(static_cast<std::size_t>(w));
     const bool at_rest = (solid.flags[ps] & kRigid) || options_.walls_at_rest;
-    const Vec<D> a_w = at_rest ? Vec<D>::Zero() : Vec<D>(solid.force[ps] / solid.density[ps]);
+    Vec<D> a_w = Vec<D>::Zero();
+    if (!at_rest) {
+      // A mirror image moves as its root reflected, so it accelerates as the root does,
+      // reflected (an image has no force of its own: no bonds, no loads).
+      const bool image = static_cast<std::size_t>(ps) < root_of_.size() && root_of_[ps] >= 0;
+      const Index source = image ? root_of_[ps] : ps;
+      a_w = solid.force[source] / solid.density[source];
+      if (image) a_w = a_w.cwiseProduct(sign_of_[ps]);
+    }
     double p = 0, den = 0;
     Vec<D> vbar = Vec<D>::Zero();
     for (std::int64_t s = begin; s < end; ++s) {

@@ -32,9 +32,10 @@ class WallCoupling {
  public:
   WallCoupling(const FluidSystem<D>& fluid, WallCouplingOptions options);
 
-  // The symmetry planes' images (image index, real root): an image's intact share is its
-  // root's.
-  void set_mirror_roots(const std::vector<std::pair<Index, Index>>& roots);
+  // The symmetry planes' images (image index, real root) and, in the same order, the
+  // diagonal of each one's reflection (MirrorLayers::reflection_signs): an image's intact
+  // share is its root's, its acceleration the root's reflected.
+  void set_mirror_roots(const std::vector<std::pair<Index, Index>>& roots, const std::vector<Vec<D>>& signs);
   // The wall points (wall_sampling.hpp), from the solid's points and their lattices; to be
   // given before the first phase and again whenever the solid store changes.
   void set_walls(WallSamples<D> samples) {
@@ -131,6 +132,7 @@ class WallCoupling {
   std::vector<Vec<D>> reaction_;  // force density on solid points [N/m^3]
   std::size_t solid_count_ = 0;
   std::vector<Index> root_of_;  // per solid index: the root of an image, else -1
+  std::vector<Vec<D>> sign_of_;  // per solid index: an image's reflection diagonal
 };
 
 }  // namespace perifrac

@@ -7,9 +7,8 @@
 // takes every rank's owned points' motion by one all-gather at each of the two moments
 // the walls read it: the velocities before the advance's wall terms, and the positions,
 // velocities, damage and forces before the force evaluation's. Mirror images take their
-// sources' reflected positions and velocities, as on one rank; their damage is their
-// roots' (the walls read it there) and their forces are not refreshed (Simulation lets
-// only a static run, whose walls are at rest, hold a fluid of points beside symmetry planes).
+// sources' reflected positions and velocities, as on one rank; the walls read an image's
+// damage and acceleration at its root.
 #include <vector>
 
 #include "perifrac/bc/mirror_layers.hpp"
