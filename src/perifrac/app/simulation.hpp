@@ -112,7 +112,7 @@ class Simulation {
   Vec<D> reaction(const ResolvedBoundary<D>& boundary) const;
   std::size_t memory_bytes() const {
     return points_.bytes() + bonds_.bytes() + (fluid_ ? fluid_->bytes() + walls_->bytes() : 0) +
-           (contact_ ? contact_->bytes() : 0);
+           (contact_ ? contact_->bytes() : 0) + (wall_view_ ? wall_view_->store().bytes() : 0);
   }
   // The coupled fluid (null when the case has no fluids).
   const FluidSystem<D>* fluid() const { return fluid_.get(); }
