@@ -23,14 +23,15 @@ void Simulation<D>::distribute() {
     source_of.assign(points_.size(), -1);
     for (const auto& [image, source] : mirrors_.sources()) source_of[image] = source;
   }
-  const MirrorLayers<D> whole_mirrors = fluid_ && !fluid_->empty() ? mirrors_ : MirrorLayers<D>();
   RankShare share = share_points({&bonds_, &precrack_cut_}, owner, comm.rank(), comm.size(), source_of);
   // The fluid of points is not divided: every rank advances it whole, as one rank does, its
-  // walls reading the whole solid (sync/whole_solid_view.hpp).
+  // walls reading the whole solid (sync/whole_solid_view.hpp), made here while points_ and
+  // mirrors_ are still the whole store's.
   if (fluid_ && !fluid_->empty()) {
     fluid_->divide_work(comm);  // each rank sweeps its share of the families
-    wall_view_ = std::make_unique<WholeSolidView<D>>(
-        points_, whole_mirrors, std::vector<Index>(share.whole_of_local.begin(), share.whole_of_local.begin() + share.owned), comm);
+    const std::vector<Index> owned_whole(share.whole_of_local.begin(),
+                                         share.whole_of_local.begin() + static_cast<long>(share.owned));
+    wall_view_ = std::make_unique<WholeSolidView<D>>(points_, mirrors_, owned_whole, comm);
   }
   // The images' roots and reflections, renumbered (reflection_signs numbers the images of
   // the whole store).

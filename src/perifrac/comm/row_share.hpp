@@ -59,7 +59,7 @@ class RowShare {
   static constexpr std::int64_t kRowCost = 8;
   void check(long n) const {
     if (first_.empty() || first_.back() != n)
-      throw std::logic_error("fluid work share: the rows changed without a rebalance");
+      throw std::logic_error("row share: the rows changed without a rebalance");
   }
   const Communicator* comm_ = nullptr;
   std::vector<std::int64_t> first_;  // rank r's rows: [first_[r], first_[r + 1])

@@ -55,8 +55,7 @@ void WallCoupling<D>::gather_walls(const PointStore<D>& solid) {
   for (long w = 0; w < n; ++w) {
     const Index p = samples_.parent[w];
     wall_y_[w] = solid.position[p] + samples_.offset[w];
-    const Index root = (static_cast<std::size_t>(p) < root_of_.size() && root_of_[p] >= 0) ? root_of_[p] : p;
-    wall_intact_[w] = intact(solid, root);
+    wall_intact_[w] = intact(solid, root(p));
   }
 }
 
@@ -116,10 +115,9 @@ void WallCoupling<D>::wall_pressures(const FluidSystem<D>& fluid, const PointSto
     if (!at_rest) {
       // A mirror image moves as its root reflected, so it accelerates as the root does,
       // reflected (an image has no force of its own: no bonds, no loads).
-      const bool image = static_cast<std::size_t>(ps) < root_of_.size() && root_of_[ps] >= 0;
-      const Index source = image ? root_of_[ps] : ps;
+      const Index source = root(ps);
       a_w = solid.force[source] / solid.density[source];
-      if (image) a_w = a_w.cwiseProduct(sign_of_[ps]);
+      if (is_image(ps)) a_w = a_w.cwiseProduct(sign_of_[ps]);
     }
     double p = 0, den = 0;
     Vec<D> vbar = Vec<D>::Zero();

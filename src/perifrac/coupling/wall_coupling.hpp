@@ -112,6 +112,9 @@ class WallCoupling {
   // the solid's current state.
   void gather_walls(const PointStore<D>& solid);
   Index parent(std::size_t w) const { return samples_.parent[w]; }
+  // Whether solid point p is a mirror image, and the real point it images (p itself if not).
+  bool is_image(Index p) const { return static_cast<std::size_t>(p) < root_of_.size() && root_of_[p] >= 0; }
+  Index root(Index p) const { return is_image(p) ? root_of_[p] : p; }
 
   WallCouplingOptions options_;
   FluidMaterial material_;

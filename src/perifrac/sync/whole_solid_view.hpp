@@ -32,8 +32,6 @@ class WholeSolidView {
   void refresh_velocities(const PointStore<D>& local) { gather(local, false); }
   // Collective: positions, velocities, damage and force densities.
   void refresh(const PointStore<D>& local) { gather(local, true); }
-  // Bytes each rank receives per refresh (the halo budget of docs/parallel.md).
-  std::size_t bytes_per_refresh() const { return whole_of_record_.size() * (3 * D + 1) * sizeof(double); }
 
  private:
   void gather(const PointStore<D>& local, bool all_motion);
