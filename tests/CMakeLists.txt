@@ -226,15 +226,9 @@ if(PERIFRAC_HAVE_MPI AND PERIFRAC_MPIRUN)
            COMMAND /usr/bin/python3 ${rank_identity} $<TARGET_FILE:perifrac>
                    ${CMAKE_CURRENT_SOURCE_DIR}/mpi/cases/fluid_beside_symmetry_plane.yaml
                    ${CMAKE_CURRENT_BINARY_DIR}/mpi_fluid_symmetry 2,3,4)
-  set_tests_properties(mpi_identity_plate_crack mpi_identity_lammps_cube mpi_identity_fluid_symmetry_plane
-                       mpi_checkpoint_other_rank_count mpi_checkpoint_bilinear_law
-                       mpi_identity_sneddon_static mpi_checkpoint_static_mirrors
-                       mpi_overwrite_removes_pieces mpi_errors_collective
-                       mpi_identity_contact_across_ranks mpi_identity_contact_impact
-                       mpi_checkpoint_contact mpi_identity_self_contact
-                       mpi_identity_kgd_crack_flow mpi_checkpoint_crack_flow mpi_identity_correspondence
-                       mpi_identity_penny_crack_flow mpi_identity_fluid_fracture mpi_identity_dam_break
-                       mpi_identity_kgd_fluid_points mpi_checkpoint_fluid mpi_identity_borehole_3d
-                       mpi_identity_sneddon_fluid mpi_identity_sandstone_ci
+  # Every test of this block (named mpi_*), without a list to keep in step with it.
+  get_property(directory_tests DIRECTORY PROPERTY TESTS)
+  list(FILTER directory_tests INCLUDE REGEX "^mpi_")
+  set_tests_properties(${directory_tests}
                        PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 600)  # a deadlock fails, not hangs
 endif()
