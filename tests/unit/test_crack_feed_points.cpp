@@ -129,5 +129,60 @@ TEST(CrackMouths, TakeFromEachFeederInProportionToWhatItCanGive) {
   EXPECT_FALSE(dry.pressure(at).has_value());
 }
 
+// What each mouth can take without drawing a feeder below rho(p = 0): its feeders' mass above
+// it, a feeder of two mouths shared half and half.
+TEST(CrackMouths, AvailableSharesAFeederAmongItsMouths) {
+  FluidMaterial water;
+  water.rho0 = 1000;
+  water.c0 = 600;
+  FluidPoints<2> points;
+  points.resize(3);
+  const double v = 1.6e-5;
+  points.position = {Vec<2>(0.0, 0.0), Vec<2>(0.004, 0.0), Vec<2>(0.008, 0.0)};
+  points.density = {tait_density(water, 1e6), tait_density(water, 4e6), tait_density(water, 0.5e6)};
+  points.volume = {v, v, v};
+  for (std::size_t i = 0; i < 3; ++i) points.mass[i] = points.density[i] * v;
+  for (auto& f : points.flags) f = 0;
+  const CrackMouths<2> mouths(points, water, 0.003);
+  std::vector<double> excess(3);
+  for (std::size_t i = 0; i < 3; ++i) excess[i] = points.mass[i] - water.rho0 * v;
+  const std::vector<double> can = mouths.available({Vec<2>(0.002, 0.0), Vec<2>(0.006, 0.0)});
+  ASSERT_EQ(can.size(), 2u);
+  EXPECT_NEAR(can[0], excess[0] + 0.5 * excess[1], 1e-15);
+  EXPECT_NEAR(can[1], 0.5 * excess[1] + excess[2], 1e-15);
+  // Alone, the middle point gives all it holds above rho(0) to the one mouth it feeds.
+  EXPECT_NEAR(mouths.available({Vec<2>(0.002, 0.0)})[0], excess[0] + excess[1], 1e-15);
+}
+
+// A pump ten times faster drives the notch open at breakdown faster than the few points at
+// the well's bottom can fill it at their pressure: those mouths are then fed what their
+// points hold above rho(0) instead (held, they drove the points to negative density in the
+// 3D sandstone case, and into tension here), and points + crack still conserve the mass to
+// round-off.
+TEST(CrackFeedPoints, AMouthGivesNoMoreThanItsPointsHold) {
+  std::string text = well_case(3000);
+  text.replace(text.find("rate: 8e-4"), 10, "rate: 8e-3");
+  const CaseSpec spec = read_case_text(text, "well.yaml");
+  Simulation<2> sim(spec);
+  sim.initialise();
+  const auto* crack = sim.crack_flow();
+  const double initial = point_mass(sim);
+  const std::size_t points = sim.fluid()->points().size();
+  std::size_t fed = 0;
+  double lowest = 1e300;
+  for (long s = 0; s < sim.total_steps(); ++s) {
+    sim.step();
+    fed = std::max(fed, crack->fed_mouth_cells());
+    for (double rho : sim.fluid()->points().density) lowest = std::min(lowest, rho);
+    if (sim.fluid()->points().size() == points) {  // before a new slab enters: the same points
+      ASSERT_NEAR(point_mass(sim) + crack->stored_mass(), initial, 1e-12 * initial) << "step " << s;
+    }
+  }
+  EXPECT_GE(fed, 1u);
+  // Held at their pressure, the mouths drew a feeder to 0.9835 rho0 (-5.9 MPa at c0 600 m/s);
+  // fed what they hold, the lowest point stays at 0.9943 rho0 (its own flow's tension).
+  EXPECT_GT(lowest, 0.99 * 1000);
+}
+
 }  // namespace
 }  // namespace perifrac

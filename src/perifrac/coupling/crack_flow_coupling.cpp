@@ -61,6 +61,7 @@ void CrackFlowCoupling<D>::advance(double dt, const PointStore<D>& points, const
                                    const BondFamilies& precrack_cut, std::int64_t broken_count,
                                    const CrackMouths<D>* mouths) {
   mouth_deliveries_.clear();
+  fed_mouths_ = 0;
   cells_.update(points, bonds, precrack_cut, options_.spacing, broken_count, serial_of_local_, real_points_);
   const std::size_t n = cells_.cells.size();
   const CrackFaces<D>& faces = cells_.faces;
@@ -100,11 +101,50 @@ void CrackFlowCoupling<D>::advance(double dt, const PointStore<D>& points, const
       }
     }
   if (dt > 0) {
-    const CrackFluidStepResult step = advance_crack_fluid(fluid, net, storage, dt, mass_, source, fixed);
+    const std::vector<double> stored = mass_;
+    CrackFluidStepResult step = advance_crack_fluid(fluid, net, storage, dt, mass_, source, fixed);
+    double injected = source.empty() ? step.mass_from_fixed : dt * source[inlet];
+    std::size_t fed_count = 0;
+    std::vector<double> delivered(found_mouths.size());
+    for (std::size_t k = 0; k < found_mouths.size(); ++k) delivered[k] = step.delivered[found_mouths[k].first];
+    if (!found_mouths.empty()) {
+      // A mouth cannot give more than its points hold above rho(p_b) (a cell that opens
+      // fast at breakdown asked more of the few points at a borehole's wall than they held,
+      // and drove them to negative density): such mouths are fed what their points can give
+      // (a source) instead of held, and the step is solved again from the same masses.
+      std::vector<Vec<D>> at;
+      for (const auto& mouth : found_mouths) at.push_back(mouth.second);
+      const std::vector<double> can_give = mouths->available(at);
+      std::vector<std::uint8_t> fed(found_mouths.size(), 0);
+      for (int round = 0; round < 4; ++round) {
+        bool more = false;
+        for (std::size_t k = 0; k < found_mouths.size(); ++k)
+          if (!fed[k] && delivered[k] > can_give[k]) fed[k] = more = true;
+        if (!more) break;
+        std::vector<double> fed_source = source.empty() ? std::vector<double>(n, 0.0) : source;
+        std::vector<std::pair<Index, double>> held(fixed.begin(), fixed.end() - static_cast<long>(found_mouths.size()));
+        double fed_mass = 0;
+        for (std::size_t k = 0; k < found_mouths.size(); ++k) {
+          if (!fed[k]) {
+            held.push_back(fixed[fixed.size() - found_mouths.size() + k]);
+            continue;
+          }
+          fed_source[found_mouths[k].first] += can_give[k] / dt;
+          fed_mass += can_give[k];
+        }
+        mass_ = stored;
+        step = advance_crack_fluid(fluid, net, storage, dt, mass_, fed_source, held);
+        injected = step.mass_from_fixed + fed_mass;
+        for (std::size_t k = 0; k < found_mouths.size(); ++k)
+          delivered[k] = fed[k] ? can_give[k] : step.delivered[found_mouths[k].first];
+        fed_count = static_cast<std::size_t>(std::count(fed.begin(), fed.end(), 1));
+      }
+    }
     pressure_ = step.pressure;
     filled_ = step.filled;
-    injected_mass_ += source.empty() ? step.mass_from_fixed : dt * source[inlet];
-    for (const auto& [cell, at] : found_mouths) mouth_deliveries_.emplace_back(at, step.delivered[cell]);
+    injected_mass_ += injected;
+    fed_mouths_ = fed_count;
+    for (std::size_t k = 0; k < found_mouths.size(); ++k) mouth_deliveries_.emplace_back(found_mouths[k].second, delivered[k]);
   } else {  // the pressures of the stored masses, nothing moves
     filled_.assign(n, 0);
     for (std::size_t k = 0; k < n; ++k) {

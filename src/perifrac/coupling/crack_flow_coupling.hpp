@@ -60,6 +60,9 @@ class CrackFlowCoupling {
   const std::vector<std::pair<Vec<D>, double>>& mouth_deliveries() const { return mouth_deliveries_; }
   // How many cells the points fed in the last advance (what they gave: injected_volume()).
   std::size_t mouth_cells() const { return mouth_deliveries_.size(); }
+  // How many of those the last advance fed what their points could give instead of holding
+  // them at the points' pressure (holding would have drawn the points below rho(p_b)).
+  std::size_t fed_mouth_cells() const { return fed_mouths_; }
   // force (density) += the pressure loads on the crack faces of the last evaluation.
   void add_loads(const PointStore<D>& points, std::vector<Vec<D>>& force) const;
 
@@ -123,6 +126,7 @@ class CrackFlowCoupling {
   std::unordered_map<std::uint64_t, double> mass_by_bond_;
   double injected_mass_ = 0;
   std::vector<std::pair<Vec<D>, double>> mouth_deliveries_;
+  std::size_t fed_mouths_ = 0;
 };
 
 }  // namespace perifrac

@@ -59,6 +59,19 @@ void CrackMouths<D>::take(FluidPoints<D>& points, const Vec<D>& at, double mass)
   }
 }
 
+template <int D>
+std::vector<double> CrackMouths<D>::available(const std::vector<Vec<D>>& mouths) const {
+  const double rho_free = tait_density(material_, material_.p_b);
+  std::vector<int> feeds(points_.size(), 0);
+  for (const Vec<D>& at : mouths) for_each_feeder(at, [&](Index i) { ++feeds[i]; });
+  std::vector<double> out(mouths.size(), 0.0);
+  for (std::size_t k = 0; k < mouths.size(); ++k)
+    for_each_feeder(mouths[k], [&](Index i) {
+      out[k] += std::max(0.0, points_.mass[i] - rho_free * points_.volume[i]) / feeds[i];
+    });
+  return out;
+}
+
 template class CrackMouths<2>;
 template class CrackMouths<3>;
 

@@ -32,6 +32,10 @@ class CrackMouths {
   // mass above rho(p_b) V (negative: gives, in proportion to volume), each at its volume (at a
   // mouth, pressure() found them: the same points).
   void take(FluidPoints<D>& points, const Vec<D>& at, double mass) const;
+  // What each of these mouths can take from its points without drawing any below rho(p_b)
+  // [kg]: the sum over its feeders of their mass above rho(p_b) V, a feeder of several of
+  // the mouths shared among them.
+  std::vector<double> available(const std::vector<Vec<D>>& mouths) const;
 
  private:
   template <typename Visit>
