@@ -119,7 +119,7 @@ TEST(CrackMouths, TakeFromEachFeederInProportionToWhatItCanGive) {
   const double excess_full = points.mass[1] - water.rho0 * 1.6e-5;
   const double asked = 0.5 * (excess_low + excess_full);
   const double before = points.mass[0] + points.mass[1];
-  mouths.take(points, at, asked);
+  mouths.take(points, {{at, asked}});
   EXPECT_NEAR(points.mass[0] + points.mass[1], before - asked, 1e-15 * before);
   EXPECT_NEAR(points.mass[0] - water.rho0 * 1.6e-5, 0.5 * excess_low, 1e-12 * before);
   EXPECT_GT(tait_pressure(water, points.density[0]), 0.0);  // equal shares: in tension
@@ -152,6 +152,10 @@ TEST(CrackMouths, AvailableSharesAFeederAmongItsMouths) {
   EXPECT_NEAR(can[1], 0.5 * excess[1] + excess[2], 1e-15);
   // Alone, the middle point gives all it holds above rho(0) to the one mouth it feeds.
   EXPECT_NEAR(mouths.available({Vec<2>(0.002, 0.0)})[0], excess[0] + excess[1], 1e-15);
+  // Both mouths take what they can: every point is left at rho(0), none below (with offers
+  // not split, the middle one gave twice its share).
+  mouths.take(points, {{Vec<2>(0.002, 0.0), can[0]}, {Vec<2>(0.006, 0.0), can[1]}});
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(points.density[i], water.rho0, 1e-9) << "point " << i;
 }
 
 // A pump ten times faster drives the notch open at breakdown faster than the few points at

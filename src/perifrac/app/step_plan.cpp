@@ -101,7 +101,7 @@ void Simulation<D>::compute_forces(bool allow_breaking, double crack_flow_dt) {
     else if (crack_mouth_radius_ > 0 && fluid_) {  // crack_feed: points
       const CrackMouths<D> mouths(fluid_->points(), fluid_->material(), crack_mouth_radius_);
       crack_flow_->advance(crack_flow_dt, points_, bonds_, precrack_cut_, broken_halves_, &mouths);
-      for (const auto& [at, mass] : crack_flow_->mouth_deliveries()) mouths.take(fluid_->points(), at, mass);
+      mouths.take(fluid_->points(), crack_flow_->mouth_deliveries());
     } else {
       crack_flow_->advance(crack_flow_dt, points_, bonds_, precrack_cut_, broken_halves_);
     }

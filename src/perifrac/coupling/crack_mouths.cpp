@@ -35,28 +35,34 @@ std::optional<double> CrackMouths<D>::pressure(const Vec<D>& at) const {
 }
 
 template <int D>
-void CrackMouths<D>::take(FluidPoints<D>& points, const Vec<D>& at, double mass) const {
-  std::vector<Index> feeders;
-  for_each_feeder(at, [&](Index i) { feeders.push_back(i); });
-  // A mouth takes from each feeder in proportion to what it holds above the density of
-  // p = p_b (its share of the fluid it can give without going into tension), so a feeder
-  // nearer empty gives less and the points' densities stay level; it gives back in
-  // proportion to volume. Equal shares drained the one point at a well's bottom below
-  // 0.5 rho0 while its neighbours still held pressure (a pressure-controlled well).
+void CrackMouths<D>::take(FluidPoints<D>& points, const std::vector<std::pair<Vec<D>, double>>& mouths) const {
+  // Each feeder's offer to each of its mouths: its mass above the density of p = p_b over the
+  // number of mouths it feeds, from the state before any is taken (what available() counts).
+  // Shares in proportion to what each holds, not equal ones: equal shares drained the one
+  // point at a well's bottom below 0.5 rho0 while its neighbours still held pressure; offers
+  // not split among mouths let a point that feeds five give five times what it held.
   const double rho_free = tait_density(material_, material_.p_b);
-  std::vector<double> weight(feeders.size());
-  double total = 0;
-  for (std::size_t k = 0; k < feeders.size(); ++k) {
-    const Index i = feeders[k];
-    weight[k] = mass > 0 ? std::max(0.0, points.mass[i] - rho_free * points.volume[i]) : points.volume[i];
-    total += weight[k];
+  std::vector<int> feeds(points.size(), 0);
+  for (const auto& mouth : mouths) for_each_feeder(mouth.first, [&](Index i) { ++feeds[i]; });
+  std::vector<double> offer(points.size(), 0.0);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (feeds[i] > 0) offer[i] = std::max(0.0, points.mass[i] - rho_free * points.volume[i]) / feeds[i];
+  std::vector<double> taken(points.size(), 0.0);
+  for (const auto& [at, mass] : mouths) {
+    std::vector<Index> feeders;
+    for_each_feeder(at, [&](Index i) { feeders.push_back(i); });
+    double total = 0;
+    for (Index i : feeders) total += mass > 0 ? offer[i] : points.volume[i];
+    for (Index i : feeders) {
+      const double weight = mass > 0 ? offer[i] : points.volume[i];
+      taken[i] += total > 0 ? mass * weight / total : mass / static_cast<double>(feeders.size());
+    }
   }
-  for (std::size_t k = 0; k < feeders.size(); ++k) {
-    const Index i = feeders[k];
-    const double share = total > 0 ? mass * weight[k] / total : mass / static_cast<double>(feeders.size());
-    points.mass[i] -= share;
-    points.density[i] = points.mass[i] / points.volume[i];
-  }
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (feeds[i] > 0) {
+      points.mass[i] -= taken[i];
+      points.density[i] = points.mass[i] / points.volume[i];
+    }
 }
 
 template <int D>

@@ -28,10 +28,12 @@ class CrackMouths {
   // The mean pressure above p_b of the free points within radius of `at`; nothing if there
   // are none or it is not above 0.
   std::optional<double> pressure(const Vec<D>& at) const;
-  // Takes `mass` [kg] from the free points within radius of `at`, each in proportion to its
-  // mass above rho(p_b) V (negative: gives, in proportion to volume), each at its volume (at a
-  // mouth, pressure() found them: the same points).
-  void take(FluidPoints<D>& points, const Vec<D>& at, double mass) const;
+  // Takes each mouth's mass [kg] (at, mass) from the free points within radius of it, at their
+  // volumes (at a mouth, pressure() found them: the same points). A point that feeds c of the
+  // mouths offers each its mass above rho(p_b) V over c, and a mouth takes from its points in
+  // proportion to their offers, so a mouth that asks no more than available() gives it draws
+  // no point below rho(p_b); a negative mass (a mouth that gives) is shared by volume.
+  void take(FluidPoints<D>& points, const std::vector<std::pair<Vec<D>, double>>& mouths) const;
   // What each of these mouths can take from its points without drawing any below rho(p_b)
   // [kg]: the sum over its feeders of their mass above rho(p_b) V, a feeder of several of
   // the mouths shared among them.
