@@ -100,10 +100,16 @@ TEST(CrackFeedPoints, TheBufferDoesNotFeed) {
 // rho(p = 0), so the near-empty one does not go into tension while the other still has
 // fluid to give; the mass taken is exactly the mass asked. Feeders at or below p = 0 hold
 // no mouth.
-TEST(CrackMouths, TakeFromEachFeederInProportionToWhatItCanGive) {
+// The default example's numerical water (rho0 1000, c0 600 m/s).
+FluidMaterial test_water() {
   FluidMaterial water;
   water.rho0 = 1000;
   water.c0 = 600;
+  return water;
+}
+
+TEST(CrackMouths, TakeFromEachFeederInProportionToWhatItCanGive) {
+  const FluidMaterial water = test_water();
   FluidPoints<2> points;
   points.resize(2);
   const double rho_full = tait_density(water, 10e6), rho_low = tait_density(water, 1e4);
@@ -132,9 +138,7 @@ TEST(CrackMouths, TakeFromEachFeederInProportionToWhatItCanGive) {
 // What each mouth can take without drawing a feeder below rho(p = 0): its feeders' mass above
 // it, a feeder of two mouths shared half and half.
 TEST(CrackMouths, AvailableSharesAFeederAmongItsMouths) {
-  FluidMaterial water;
-  water.rho0 = 1000;
-  water.c0 = 600;
+  const FluidMaterial water = test_water();
   FluidPoints<2> points;
   points.resize(3);
   const double v = 1.6e-5;
