@@ -101,7 +101,8 @@ void CrackFlowCoupling<D>::advance(double dt, const PointStore<D>& points, const
       }
     }
   if (dt > 0) {
-    const std::vector<double> stored = mass_;
+    std::vector<double> stored;  // the masses before the step, should a mouth's be redone
+    if (!found_mouths.empty()) stored = mass_;
     CrackFluidStepResult step = advance_crack_fluid(fluid, net, storage, dt, mass_, source, fixed);
     double injected = source.empty() ? step.mass_from_fixed : dt * source[inlet];
     std::size_t fed_count = 0;
@@ -137,8 +138,8 @@ void CrackFlowCoupling<D>::advance(double dt, const PointStore<D>& points, const
         injected = step.mass_from_fixed + fed_mass;
         for (std::size_t k = 0; k < found_mouths.size(); ++k)
           delivered[k] = fed[k] ? can_give[k] : step.delivered[found_mouths[k].first];
-        fed_count = static_cast<std::size_t>(std::count(fed.begin(), fed.end(), 1));
       }
+      fed_count = static_cast<std::size_t>(std::count(fed.begin(), fed.end(), 1));
     }
     pressure_ = step.pressure;
     filled_ = step.filled;

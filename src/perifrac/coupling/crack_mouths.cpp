@@ -1,6 +1,7 @@
 #include "perifrac/coupling/crack_mouths.hpp"
 
 #include <algorithm>
+#include <cstdint>
 
 #include "perifrac/fluid/equation_of_state.hpp"
 
@@ -34,20 +35,30 @@ std::optional<double> CrackMouths<D>::pressure(const Vec<D>& at) const {
   return mean;
 }
 
+// Each feeder's offer to each of the mouths it feeds: its mass above rho(p_b) V over the
+// number of those mouths (0 for a point that feeds none). Offers not split among mouths let
+// a point that feeds five give five times what it held.
+template <int D>
+std::vector<double> CrackMouths<D>::offers(const std::vector<Vec<D>>& mouths) const {
+  const double rho_free = tait_density(material_, material_.p_b);
+  std::vector<int> feeds(points_.size(), 0);
+  for (const Vec<D>& at : mouths) for_each_feeder(at, [&](Index i) { ++feeds[i]; });
+  std::vector<double> offer(points_.size(), 0.0);
+  for (std::size_t i = 0; i < points_.size(); ++i)
+    if (feeds[i] > 0) offer[i] = std::max(0.0, points_.mass[i] - rho_free * points_.volume[i]) / feeds[i];
+  return offer;
+}
+
 template <int D>
 void CrackMouths<D>::take(FluidPoints<D>& points, const std::vector<std::pair<Vec<D>, double>>& mouths) const {
-  // Each feeder's offer to each of its mouths: its mass above the density of p = p_b over the
-  // number of mouths it feeds, from the state before any is taken (what available() counts).
-  // Shares in proportion to what each holds, not equal ones: equal shares drained the one
-  // point at a well's bottom below 0.5 rho0 while its neighbours still held pressure; offers
-  // not split among mouths let a point that feeds five give five times what it held.
-  const double rho_free = tait_density(material_, material_.p_b);
-  std::vector<int> feeds(points.size(), 0);
-  for (const auto& mouth : mouths) for_each_feeder(mouth.first, [&](Index i) { ++feeds[i]; });
-  std::vector<double> offer(points.size(), 0.0);
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (feeds[i] > 0) offer[i] = std::max(0.0, points.mass[i] - rho_free * points.volume[i]) / feeds[i];
+  // Shares in proportion to the feeders' offers (from the state before any is taken, what
+  // available() counts), not equal ones: equal shares drained the one point at a well's
+  // bottom below 0.5 rho0 while its neighbours still held pressure.
+  std::vector<Vec<D>> at_of;
+  for (const auto& mouth : mouths) at_of.push_back(mouth.first);
+  const std::vector<double> offer = offers(at_of);
   std::vector<double> taken(points.size(), 0.0);
+  std::vector<std::uint8_t> feeds(points.size(), 0);
   for (const auto& [at, mass] : mouths) {
     std::vector<Index> feeders;
     for_each_feeder(at, [&](Index i) { feeders.push_back(i); });
@@ -56,10 +67,11 @@ void CrackMouths<D>::take(FluidPoints<D>& points, const std::vector<std::pair<Ve
     for (Index i : feeders) {
       const double weight = mass > 0 ? offer[i] : points.volume[i];
       taken[i] += total > 0 ? mass * weight / total : mass / static_cast<double>(feeders.size());
+      feeds[i] = 1;
     }
   }
   for (std::size_t i = 0; i < points.size(); ++i)
-    if (feeds[i] > 0) {
+    if (feeds[i]) {
       points.mass[i] -= taken[i];
       points.density[i] = points.mass[i] / points.volume[i];
     }
@@ -67,14 +79,9 @@ void CrackMouths<D>::take(FluidPoints<D>& points, const std::vector<std::pair<Ve
 
 template <int D>
 std::vector<double> CrackMouths<D>::available(const std::vector<Vec<D>>& mouths) const {
-  const double rho_free = tait_density(material_, material_.p_b);
-  std::vector<int> feeds(points_.size(), 0);
-  for (const Vec<D>& at : mouths) for_each_feeder(at, [&](Index i) { ++feeds[i]; });
+  const std::vector<double> offer = offers(mouths);
   std::vector<double> out(mouths.size(), 0.0);
-  for (std::size_t k = 0; k < mouths.size(); ++k)
-    for_each_feeder(mouths[k], [&](Index i) {
-      out[k] += std::max(0.0, points_.mass[i] - rho_free * points_.volume[i]) / feeds[i];
-    });
+  for (std::size_t k = 0; k < mouths.size(); ++k) for_each_feeder(mouths[k], [&](Index i) { out[k] += offer[i]; });
   return out;
 }
 

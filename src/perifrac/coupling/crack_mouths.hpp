@@ -4,9 +4,9 @@
 // `radius` of free fluid points whose mean pressure is above p_b is a mouth: the crack flow
 // holds it at that pressure (points at or below p_b have nothing to give: no mouth, the cell
 // is a free one), and the mass the held cell delivers into the crack is taken from those
-// same points, each in proportion to what it holds above rho(p_b), at its volume (its
-// density falls by its share over its volume), so points + crack conserve the fluid's mass
-// exactly.
+// same points, each in proportion to what it holds above rho(p_b) (split among the mouths
+// it feeds), at its volume (its density falls by its share over its volume), so points +
+// crack conserve the fluid's mass exactly.
 // Held fluid points (hold_pressure) are reservoirs of fixed density, and an inflow's buffer a
 // piston of one state: they do not feed (the free points downstream of a buffer do).
 #include <optional>
@@ -42,6 +42,7 @@ class CrackMouths {
  private:
   template <typename Visit>
   void for_each_feeder(const Vec<D>& at, Visit&& visit) const;
+  std::vector<double> offers(const std::vector<Vec<D>>& mouths) const;
 
   const FluidPoints<D>& points_;
   FluidMaterial material_;
