@@ -96,6 +96,52 @@ TEST(CrackCells, PressureLoadsEachFaceWithPTimesItsArea) {
   EXPECT_NEAR(total.norm(), 0.0, 1e-12 * p * kThickness);
 }
 
+// A face point that has lost every bond is a fragment loose in the crack, surrounded by the
+// fluid: the cells' pressures leave it alone (they would push it off with nothing to hold
+// it), while its intact neighbours across those cells are still pushed.
+TEST(CrackCells, PressureLeavesAPointWithNoIntactBondUnloaded) {
+  const CaseSpec spec = plate(0, 0);
+  Simulation<2> sim(spec);
+  open(sim, 1e-4, Vec<2>(0, 1));
+  auto& pts = sim.points();
+  std::size_t loose = 0;
+  for (std::size_t i = 0; i < pts.owned; ++i)
+    if ((pts.reference[i] - Vec<2>(0.025, 0.025)).norm() < (pts.reference[loose] - Vec<2>(0.025, 0.025)).norm())
+      loose = i;
+  BondFamilies& bonds = sim.bonds();
+  for (std::int64_t k = bonds.offset[loose]; k < bonds.offset[loose + 1]; ++k) {
+    bonds.intact[k] = 0;
+    const Index j = bonds.partner[k];
+    for (std::int64_t b = bonds.offset[j]; b < bonds.offset[j + 1]; ++b)
+      if (bonds.partner[b] == static_cast<Index>(loose)) bonds.intact[b] = 0;
+  }
+  CrackCells<2> crack;
+  crack.build(pts, bonds, sim.precrack_cut(), spec.spacing);
+  std::size_t detached = 0, cells_of_loose = 0;
+  for (std::size_t row = 0; row < crack.faces.size(); ++row) {
+    detached += crack.faces.detached[row];
+    EXPECT_EQ(crack.faces.detached[row] != 0, crack.faces.local[row] == static_cast<Index>(loose));
+  }
+  EXPECT_EQ(detached, 1u);
+  for (const auto& c : crack.cells)
+    if (crack.faces.local[c.i] == static_cast<Index>(loose) || crack.faces.local[c.j] == static_cast<Index>(loose))
+      ++cells_of_loose;
+  EXPECT_EQ(cells_of_loose, 4u);  // its four nearest bonds, the one across the crack among them
+  std::vector<double> pressure(crack.cells.size(), 3e6);
+  std::vector<Vec<2>> force(pts.size(), Vec<2>::Zero());
+  crack.add_pressure_forces(pressure, pts, force);
+  EXPECT_EQ(force[loose].norm(), 0.0);
+  for (const auto& c : crack.cells) {  // every other end of its cells is pushed
+    const Index i = crack.faces.local[c.i], j = crack.faces.local[c.j];
+    if (i == static_cast<Index>(loose)) {
+      EXPECT_GT(force[j].norm(), 0.0);
+    }
+    if (j == static_cast<Index>(loose)) {
+      EXPECT_GT(force[i].norm(), 0.0);
+    }
+  }
+}
+
 // The network of the cells carries the crack flow: held at p at one end, closed elsewhere,
 // the crack fills to a uniform p, and the stored mass is rho(p) w x area.
 TEST(CrackCells, NetworkFillsToAUniformPressure) {

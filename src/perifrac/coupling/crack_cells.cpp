@@ -88,8 +88,8 @@ void CrackCells<D>::add_pressure_forces(const std::vector<double>& pressure, con
   for (std::size_t k = 0; k < cells.size(); ++k) {
     const Cell& c = cells[k];
     const Vec<D> push = (pressure[k] * c.area) * c.normal;  // on j's face, outwards from the gap
-    if (const Index j = faces.local[c.j]; j >= 0) force_density[j] += push / points.volume[j];
-    if (const Index i = faces.local[c.i]; i >= 0) force_density[i] -= push / points.volume[i];
+    if (const Index j = faces.local[c.j]; j >= 0 && !faces.detached[c.j]) force_density[j] += push / points.volume[j];
+    if (const Index i = faces.local[c.i]; i >= 0 && !faces.detached[c.i]) force_density[i] -= push / points.volume[i];
   }
 }
 

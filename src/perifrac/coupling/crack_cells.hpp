@@ -49,7 +49,8 @@ struct CrackCells {
   // 3D: dx) and the mean opening of their two cells.
   CrackFlowNetwork network(double spacing, double thickness, double min_opening) const;
   // force[i] += -p_k A_k n_k / V_i, force[j] += p_k A_k n_k / V_j for every cell k, on the
-  // ends this rank owns.
+  // ends this rank owns, except a detached end (no intact bond: crack_faces.hpp), which the
+  // fluid surrounds; a cell with one then loads only its other face.
   void add_pressure_forces(const std::vector<double>& pressure, const PointStore<D>& points,
                            std::vector<Vec<D>>& force_density) const;
 

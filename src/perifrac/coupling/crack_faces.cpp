@@ -60,8 +60,13 @@ void CrackFaces<D>::gather_static(const PointStore<D>& points, const BondFamilie
         consider(precrack_cut.partner[k]);
     if (face) owned_faces_.push_back(i);
   }
-  // This rank's faces: (rank, whole, global id, flags, X, n, V, rho).
-  constexpr std::size_t words = 6 + 2 * D;
+  // This rank's faces: (rank, whole, global id, flags, X, n, V, rho, detached).
+  constexpr std::size_t words = 7 + 2 * D;
+  const auto has_intact_bond = [&bonds](Index i) {
+    for (std::int64_t k = bonds.offset[i]; k < bonds.offset[i + 1]; ++k)
+      if (bonds.intact[k]) return true;
+    return false;
+  };
   std::vector<std::int64_t> mine;
   mine.reserve(owned_faces_.size() * words);
   for (const Index i : owned_faces_) {
@@ -73,6 +78,7 @@ void CrackFaces<D>::gather_static(const PointStore<D>& points, const BondFamilie
     for (int d = 0; d < D; ++d) put(mine, crack.normal[i][d]);
     put(mine, points.volume[i]);
     put(mine, points.density[i]);
+    mine.push_back(has_intact_bond(i) ? 0 : 1);
   }
   const std::vector<std::int64_t> all = comm.all_gather(mine);
   const std::size_t count = all.size() / words;
@@ -90,6 +96,7 @@ void CrackFaces<D>::gather_static(const PointStore<D>& points, const BondFamilie
   normal.resize(count);
   volume.resize(count);
   density.resize(count);
+  detached.resize(count);
   std::vector<Index> local_of_record(count, -1);
   std::size_t own = 0;  // this rank's records come in owned_faces_ order
   for (std::size_t k = 0; k < count; ++k)
@@ -105,6 +112,7 @@ void CrackFaces<D>::gather_static(const PointStore<D>& points, const BondFamilie
     for (int d = 0; d < D; ++d) normal[row][d] = take(at);
     volume[row] = take(at);
     density[row] = take(at);
+    detached[row] = static_cast<std::uint8_t>(*at++);
     local[row] = local_of_record[k];
   }
   // The cells' bonds, as rows.

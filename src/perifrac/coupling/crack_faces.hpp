@@ -31,6 +31,10 @@ struct CrackFaces {
   std::vector<Vec<D>> normal;  // the face's crack normal (solid/crack_opening), 0 if none
   std::vector<double> volume;
   std::vector<double> density;
+  // 1 where the point has no intact bond left: a fragment loose in the gap, which the fluid
+  // surrounds, so the cells' pressures do not load it (it would be pushed off at p A / m a
+  // step with nothing to hold it) and it adds no compliance to its cells.
+  std::vector<std::uint8_t> detached;
   std::vector<Vec<D>> position;
   std::vector<Vec<D>> velocity;
   std::vector<Vec<D>> internal_force;

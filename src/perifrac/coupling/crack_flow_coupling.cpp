@@ -161,7 +161,8 @@ void CrackFlowCoupling<D>::advance(double dt, const PointStore<D>& points, const
 // pressures (velocity Verlet: y' = y + dt v^(n+1/2) + dt^2 f / rho with the internal force of
 // this evaluation; the loads added later, body forces and damping, act away from the crack in
 // the cases we run and are left out), and C = dt^2 B^T M^-1 B, the volume the pressures
-// themselves open in that step (crack_fluid_step.hpp). Rigid points do not move.
+// themselves open in that step (crack_fluid_step.hpp). Rigid points do not move; a detached
+// point (no intact bond) moves but is not pushed.
 template <int D>
 CrackStorage CrackFlowCoupling<D>::next_step_storage(double dt) const {
   const std::size_t n = cells_.cells.size();
@@ -197,7 +198,7 @@ CrackStorage CrackFlowCoupling<D>::next_step_storage(double dt) const {
   for (const auto& [point, list] : by_point) {
     const auto& first = cells_.cells[list.front().first];
     const Index row = list.front().second > 0 ? first.j : first.i;
-    if (!moves(row)) continue;
+    if (!moves(row) || faces.detached[row]) continue;  // the pressures do not push it
     const double inverse_mass = 1.0 / (faces.density[row] * faces.volume[row]);
     for (const auto& [a, sa] : list)
       for (const auto& [b, sb] : list) {
