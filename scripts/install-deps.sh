@@ -5,7 +5,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libomp-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libhdf5-dev
+  libhdf5-dev libhdf5-openmpi-dev
   libopenmpi-dev openmpi-bin libtrilinos-zoltan-dev
   python3-numpy python3-matplotlib python3-vtk9 python3-scipy
 )

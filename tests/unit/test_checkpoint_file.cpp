@@ -86,6 +86,33 @@ TEST_F(CheckpointFile, EveryTypeReadsBackAsWritten) {
   EXPECT_FALSE(file.has("nowhere/at/all"));
 }
 
+// write_rows (the parallel writer's way, here on one rank): runs of rows given out of
+// order land at their file rows, rows no run covers read 0, multi-column rows stay whole.
+TEST_F(CheckpointFile, RowRunsLandAtTheirFileRows) {
+  // Local rows 0..4 of 2 columns: local row r holds (10 r, 10 r + 1).
+  std::vector<double> local;
+  for (int r = 0; r < 5; ++r) {
+    local.push_back(10.0 * r);
+    local.push_back(10.0 * r + 1);
+  }
+  const std::vector<std::uint8_t> flags = {1, 2, 3, 4, 5};
+  {
+    CheckpointWriter writer(path());
+    // File rows: 6 <- local 3, 0..1 <- local 0..1, 7 <- local 4, 2 <- local 2 (runs 0..2 merge).
+    std::vector<CheckpointRowRun> runs = {{6, 3, 1}, {0, 0, 2}, {7, 4, 1}, {2, 2, 1}};
+    writer.write_rows("a/pairs", local.data(), runs, 9, 2);
+    writer.write_rows("a/flags", flags.data(), runs, 9);
+    writer.write_rows("a/none", flags.data(), {}, 3);
+    writer.commit();
+  }
+  const CheckpointReader reader(path());
+  const std::vector<double> pairs = reader.read<double>("a/pairs", 2);
+  const std::vector<double> expected = {0, 1, 10, 11, 20, 21, 0, 0, 0, 0, 0, 0, 30, 31, 40, 41, 0, 0};
+  EXPECT_EQ(pairs, expected);
+  EXPECT_EQ(reader.read<std::uint8_t>("a/flags"), (std::vector<std::uint8_t>{1, 2, 3, 0, 0, 0, 4, 5, 0}));
+  EXPECT_EQ(reader.read<std::uint8_t>("a/none"), (std::vector<std::uint8_t>{0, 0, 0}));
+}
+
 TEST_F(CheckpointFile, MissingOrMisshapenDatasetIsAnInputErrorNamingFileAndDataset) {
   {
     CheckpointWriter file(path());

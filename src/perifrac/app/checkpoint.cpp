@@ -4,6 +4,7 @@
 
 #include <optional>
 
+#include "perifrac/app/parallel_checkpoint.hpp"
 #include "perifrac/app/rank_state.hpp"
 #include "perifrac/comm/communicator.hpp"
 
@@ -171,10 +172,27 @@ std::string text_hash(const std::string& text) {
 template <int D>
 std::uintmax_t write_checkpoint(const Simulation<D>& sim, const std::string& case_text,
                                 const OutputState& output, const std::string& path) {
-  // A distributed run writes the file a serial run would (app/rank_state.hpp): rank 0
-  // writes what every rank gathers to it, in the same order of collectives on each rank.
-  const bool root = Communicator::world().root();
   const std::string hash = state_hash(sim);
+  const auto write_header = [&](CheckpointWriter& file) {
+    file.write_text("format/name", kCheckpointFormatName);
+    file.write_scalar<std::int64_t>("format/version", kCheckpointFormatVersion);
+    file.write_scalar<std::int64_t>("format/dimension", D);
+    file.write_text("format/perifrac_version", PERIFRAC_VERSION);
+    file.write_text("case/resolved_yaml", case_text);
+    file.write_text("case/hash", text_hash(case_text));
+    file.write_text("state_hash", hash);
+  };
+  // A distributed run writes the file a serial run would: with parallel HDF5 every rank
+  // writes its own rows (app/parallel_checkpoint.hpp); without it rank 0 writes what every
+  // rank gathers to it (app/rank_state.hpp), in the same order of collectives on each rank.
+  if (sim.distributed() && CheckpointWriter::parallel_io()) {
+    CheckpointWriter file(path, Communicator::world());
+    write_header(file);
+    write_distributed_state(sim, file);
+    write_output_state(file, output);
+    return file.commit();
+  }
+  const bool root = Communicator::world().root();
   std::vector<std::int64_t> offset, partners = partner_ids(sim);
   if (sim.distributed())
     gather_bonds(sim, std::vector<std::int64_t>(partners), offset, partners);
@@ -183,13 +201,7 @@ std::uintmax_t write_checkpoint(const Simulation<D>& sim, const std::string& cas
   std::optional<CheckpointWriter> file;
   if (root) {
     file.emplace(path);
-    file->write_text("format/name", kCheckpointFormatName);
-    file->write_scalar<std::int64_t>("format/version", kCheckpointFormatVersion);
-    file->write_scalar<std::int64_t>("format/dimension", D);
-    file->write_text("format/perifrac_version", PERIFRAC_VERSION);
-    file->write_text("case/resolved_yaml", case_text);
-    file->write_text("case/hash", text_hash(case_text));
-    file->write_text("state_hash", hash);
+    write_header(*file);
   }
   // The visitor only reads the state it is handed when writing.
   std::optional<WriteVisitor<D>> writer;

@@ -10,6 +10,16 @@
 
 namespace perifrac {
 
+// The kinds of a checkpoint's arrays (rank_state.hpp).
+bool is_point_array(const std::string& name) { return name.rfind("solid/points/", 0) == 0; }
+bool is_bond_array(const std::string& name) { return name.rfind("solid/bonds/", 0) == 0; }
+bool is_replicated_array(const std::string& name) {
+  return name.rfind("crack_flow/", 0) == 0 || name.rfind("fluid/", 0) == 0 || name.rfind("walls/", 0) == 0;
+}
+bool is_owned_array(const std::string& name) {
+  return name.rfind("relaxation/", 0) == 0 || name == "contact/list/built_at";
+}
+
 namespace {
 
 // Rank 0: the rows of every rank at their serial indices (a whole store of
@@ -93,23 +103,6 @@ std::vector<T> gather_families(const std::vector<T>& per_bond, const Simulation<
     }
   if (whole_offset) *whole_offset = std::move(offset);
   return whole;
-}
-
-bool is_point_array(const std::string& name) { return name.rfind("solid/points/", 0) == 0; }
-// Arrays with one entry per bond half, in the families' order (flags, peak and in-situ
-// stretch; the in-situ stretches empty until the phase ends).
-bool is_bond_array(const std::string& name) { return name.rfind("solid/bonds/", 0) == 0; }
-// Arrays every rank holds whole and alike: rank 0's are written, all read them. The crack
-// flow's masses by bond (its cells are gathered to every rank, coupling/crack_faces.hpp);
-// the fluid of points and its walls (advanced whole on every rank, on the whole solid's
-// view, sync/whole_solid_view.hpp: their indices are the one-rank run's).
-bool is_replicated_array(const std::string& name) {
-  return name.rfind("crack_flow/", 0) == 0 || name.rfind("fluid/", 0) == 0 || name.rfind("walls/", 0) == 0;
-}
-// Arrays of the owned points alone (the relaxation's, empty until its first iteration; the
-// contact list's build positions, empty until its first build).
-bool is_owned_array(const std::string& name) {
-  return name.rfind("relaxation/", 0) == 0 || name == "contact/list/built_at";
 }
 
 template <int D>

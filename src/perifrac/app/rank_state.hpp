@@ -5,12 +5,28 @@
 // places them at their serial index; reading, every rank reads the whole file and keeps
 // the rows of its share (owned and ghosts) and its owned points' bond flags.
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "perifrac/app/simulation.hpp"
 #include "perifrac/app/state_visitor.hpp"
 
 namespace perifrac {
+
+// The kinds of a checkpoint's arrays, as a distributed run holds them:
+// one row per point of the whole store ("solid/points/...": owned rows, ghosts, images);
+bool is_point_array(const std::string& name);
+// one entry per bond half in the families' order (flags, peak and in-situ stretch; the
+// in-situ stretches empty until the phase ends);
+bool is_bond_array(const std::string& name);
+// held whole and alike by every rank, rank 0's written and read by all: the crack flow's
+// masses by bond (its cells are gathered to every rank, coupling/crack_faces.hpp), the fluid
+// of points and its walls (advanced whole on every rank on the whole solid's view,
+// sync/whole_solid_view.hpp: their indices are the one-rank run's);
+bool is_replicated_array(const std::string& name);
+// of the owned points alone (the relaxation's, empty until its first iteration; the contact
+// list's build positions, empty until its first build).
+bool is_owned_array(const std::string& name);
 
 // Around the file's writer (`file`: rank 0's; null on the others). Collective: every rank
 // visits the same entries.

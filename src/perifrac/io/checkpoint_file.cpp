@@ -2,7 +2,6 @@
 #include "perifrac/io/checkpoint_file.hpp"
 
 #include <fcntl.h>
-#include <hdf5.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -12,7 +11,9 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "perifrac/comm/communicator.hpp"
 #include "perifrac/core/error.hpp"
+#include "perifrac/io/checkpoint_hdf5.hpp"
 #include "perifrac/io/write_fault.hpp"
 
 namespace fs = std::filesystem;
@@ -21,38 +22,10 @@ namespace perifrac {
 
 static_assert(sizeof(hid_t) == sizeof(std::int64_t), "hid_t is kept as a 64-bit integer");
 
-namespace {
+namespace checkpoint_hdf5 {
 
-template <typename T>
-hid_t native_type() {
-  if constexpr (std::same_as<T, double>) return H5T_NATIVE_DOUBLE;
-  if constexpr (std::same_as<T, float>) return H5T_NATIVE_FLOAT;
-  if constexpr (std::same_as<T, std::int64_t>) return H5T_NATIVE_INT64;
-  if constexpr (std::same_as<T, std::int32_t>) return H5T_NATIVE_INT32;
-  if constexpr (std::same_as<T, std::uint8_t>) return H5T_NATIVE_UINT8;
-}
-
-// An HDF5 identifier closed by its own close function when it goes out of scope.
-class Handle {
- public:
-  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  ~Handle() {
-    if (id_ >= 0) close_(id_);
-  }
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  hid_t get() const { return id_; }
-  bool valid() const { return id_ >= 0; }
-
- private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
-};
-
-// HDF5 prints its error stack on stderr by default; the messages here say what failed.
 void silence_hdf5_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
-// PERIFRAC_FAULT=checkpoint_write[:N]: the N-th writer of this process is faulty.
 bool next_writer_is_faulty() {
   static long writers = 0;
   ++writers;
@@ -69,9 +42,6 @@ bool next_writer_is_faulty() {
   return writers == which;
 }
 
-// File access without HDF5's file locks: a checkpoint has one writer (its temporary) and
-// is read only once renamed, and the locks fail on some cluster file systems (NFS, Lustre)
-// where the long runs that need checkpoints live.
 Handle unlocked_access() {
   const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
   H5Pset_file_locking(access, false, true);
@@ -85,7 +55,9 @@ void fsync_path(const std::string& path, bool directory) {
   ::close(fd);
 }
 
-}  // namespace
+}  // namespace checkpoint_hdf5
+
+using namespace checkpoint_hdf5;
 
 CheckpointWriter::CheckpointWriter(std::string path)
     : path_(std::move(path)), temp_(path_ + ".tmp." + std::to_string(::getpid())),
@@ -103,7 +75,7 @@ CheckpointWriter::~CheckpointWriter() {
   if (file_ >= 0) {  // not committed: an exception on the way; leave no temporary behind
     H5Fclose(file_);
     std::error_code ignored;
-    fs::remove(temp_, ignored);
+    if (!comm_ || comm_->root()) fs::remove(temp_, ignored);
   }
 }
 
@@ -117,38 +89,59 @@ void CheckpointWriter::fault_point() {
   }
 }
 
+std::int64_t CheckpointWriter::create_set(const std::string& name, std::int64_t type, std::size_t rows,
+                                          std::size_t columns, std::int64_t creation) {
+  const hsize_t dims[2] = {static_cast<hsize_t>(rows), static_cast<hsize_t>(columns)};
+  const Handle space(H5Screate_simple(columns == 1 ? 1 : 2, dims, nullptr), H5Sclose);
+  return space.valid() ? H5Dcreate2(file_, name.c_str(), type, space.get(), link_properties_, creation,
+                                    H5P_DEFAULT)
+                       : -1;
+}
+
 template <CheckpointElement T>
 void CheckpointWriter::write(const std::string& name, const T* data, std::size_t rows,
                              std::size_t columns) {
   fault_point();
-  const hsize_t dims[2] = {static_cast<hsize_t>(rows), static_cast<hsize_t>(columns)};
-  const Handle space(H5Screate_simple(columns == 1 ? 1 : 2, dims, nullptr), H5Sclose);
-  const Handle set(space.valid() ? H5Dcreate2(file_, name.c_str(), native_type<T>(), space.get(),
-                                              link_properties_, H5P_DEFAULT, H5P_DEFAULT)
-                                 : -1,
-                   H5Dclose);
+  if (comm_) {  // every rank creates the dataset of rank 0's shape
+    const std::string shape = comm_->broadcast(std::to_string(rows) + " " + std::to_string(columns), 0);
+    const std::size_t gap = shape.find(' ');
+    rows = std::stoull(shape.substr(0, gap));
+    columns = std::stoull(shape.substr(gap + 1));
+  }
+  const Handle set(create_set(name, native_type<T>(), rows, columns), H5Dclose);
   if (!set.valid()) throw std::runtime_error("cannot create dataset '" + name + "' in '" + temp_ + "'");
+  if (comm_ && !comm_->root()) return;  // rank 0 writes its values alone
   if (rows * columns > 0 &&
       H5Dwrite(set.get(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
-    throw std::runtime_error("cannot write dataset '" + name + "' to '" + temp_ + "' (disk full?)");
+    fail_write("cannot write dataset '" + name + "' to '" + temp_ + "' (disk full?)");
 }
 
 void CheckpointWriter::write_text(const std::string& name, std::string_view text) {
   fault_point();
   // A fixed-length string of the text's size plus its terminator (h5dump shows it as text).
+  const std::string terminated = comm_ ? comm_->broadcast(std::string(text), 0) : std::string(text);
   const Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(type.get(), text.size() + 1);
+  H5Tset_size(type.get(), terminated.size() + 1);
   H5Tset_strpad(type.get(), H5T_STR_NULLTERM);
   const Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   const Handle set(H5Dcreate2(file_, name.c_str(), type.get(), space.get(), link_properties_,
                               H5P_DEFAULT, H5P_DEFAULT),
                    H5Dclose);
-  const std::string terminated(text);
-  if (!set.valid() || H5Dwrite(set.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, terminated.c_str()) < 0)
-    throw std::runtime_error("cannot write text '" + name + "' to '" + temp_ + "' (disk full?)");
+  if (!set.valid()) throw std::runtime_error("cannot create text '" + name + "' in '" + temp_ + "'");
+  if (comm_ && !comm_->root()) return;
+  if (H5Dwrite(set.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, terminated.c_str()) < 0)
+    fail_write("cannot write text '" + name + "' to '" + temp_ + "' (disk full?)");
+}
+
+void CheckpointWriter::fail_write(const std::string& what) {
+  // A parallel writer cannot throw on one rank while the others go on to the next
+  // collective call: the error waits for commit(), where all ranks decide together.
+  if (!comm_) throw std::runtime_error(what);
+  if (deferred_error_.empty()) deferred_error_ = what;
 }
 
 std::uintmax_t CheckpointWriter::commit() {
+  if (comm_) return commit_parallel();
   const hid_t file = file_;
   file_ = -1;
   // H5Fclose writes what HDF5 still buffers, so this is where a full disk shows; an injected
