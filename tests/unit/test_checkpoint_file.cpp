@@ -111,6 +111,14 @@ TEST_F(CheckpointFile, RowRunsLandAtTheirFileRows) {
   EXPECT_EQ(pairs, expected);
   EXPECT_EQ(reader.read<std::uint8_t>("a/flags"), (std::vector<std::uint8_t>{1, 2, 3, 0, 0, 0, 4, 5, 0}));
   EXPECT_EQ(reader.read<std::uint8_t>("a/none"), (std::vector<std::uint8_t>{0, 0, 0}));
+  EXPECT_EQ(reader.rows("a/pairs", 2), 9u);
+
+  // And back by runs (a restart's share): file rows 7, 0..2 and 6 into local rows 0, 2..4
+  // and 5 of 6 (local row 1 named by no run stays 0).
+  const std::vector<double> share = reader.read_rows<double>("a/pairs", {{0, 2, 3}, {7, 0, 1}, {6, 5, 1}}, 6, 2);
+  const std::vector<double> expected_share = {40, 41, 0, 0, 0, 1, 10, 11, 20, 21, 30, 31};
+  EXPECT_EQ(share, expected_share);
+  EXPECT_THROW(reader.read_rows<std::uint8_t>("a/flags", {{8, 0, 2}}, 2), InputError);  // past row 8
 }
 
 TEST_F(CheckpointFile, MissingOrMisshapenDatasetIsAnInputErrorNamingFileAndDataset) {

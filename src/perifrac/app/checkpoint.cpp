@@ -242,31 +242,36 @@ CheckpointHeader read_checkpoint_header(const CheckpointReader& file) {
 namespace {
 
 // A distributed run's share of a (whole-store) checkpoint: its points' ids and bond
-// partners must be those stored at their serial indices; then its rows are picked.
+// partners must be those stored at their serial indices; then its rows are read (each rank
+// its own, rank_state.hpp).
 template <int D>
 void restore_share(Simulation<D>& sim, const CheckpointReader& file) {
-  const std::vector<std::int64_t> stored_ids = file.read<std::int64_t>("solid/points/global_id");
   const std::vector<std::int64_t> offset = file.read<std::int64_t>("solid/bonds/offset");
-  const std::vector<std::int64_t> partners = file.read<std::int64_t>("solid/bonds/partner_id");
   const PointStore<D>& points = sim.points();
   const BondFamilies& bonds = sim.bonds();
-  if (stored_ids.size() != static_cast<std::size_t>(sim.whole_points()) ||
-      offset.size() != stored_ids.size() + 1 || static_cast<std::size_t>(offset.back()) != partners.size())
+  const auto another_case = [&file] {
     file.fail("solid/points/global_id", "the points differ from those this case builds (another case)");
+  };
+  if (file.rows("solid/points/global_id") != static_cast<std::size_t>(sim.whole_points()) ||
+      offset.size() != static_cast<std::size_t>(sim.whole_points()) + 1 ||
+      static_cast<std::size_t>(offset.back()) != file.rows("solid/bonds/partner_id"))
+    another_case();
+  const std::vector<std::int64_t> stored_ids =
+      file.read_rows<std::int64_t>("solid/points/global_id", share_rows(sim, points.size()), points.size());
   for (std::size_t k = 0; k < points.size(); ++k) {
-    const long serial = sim.serial_index(k);
-    if (stored_ids[serial] != points.global_id[k])
-      file.fail("solid/points/global_id", "the points differ from those this case builds (another case)");
+    if (stored_ids[k] != points.global_id[k]) another_case();
     if (k >= points.owned) continue;
-    const std::int64_t from = offset[serial];
-    if (offset[serial + 1] - from != bonds.offset[k + 1] - bonds.offset[k])
+    const long serial = sim.serial_index(k);
+    if (offset[serial + 1] - offset[serial] != bonds.offset[k + 1] - bonds.offset[k])
       file.fail("solid/bonds/partner_id", "the bonds differ from those this case builds");
-    for (std::int64_t b = bonds.offset[k]; b < bonds.offset[k + 1]; ++b)
-      if (partners[from + (b - bonds.offset[k])] != points.global_id[bonds.partner[b]])
-        file.fail("solid/bonds/partner_id", "the bonds differ from those this case builds");
   }
-  ReadVisitor<D> reader(file);
-  sim.visit_state(*scattering_visitor<D>(sim, reader, offset));
+  const std::vector<std::int64_t> partners =
+      file.read_rows<std::int64_t>("solid/bonds/partner_id", family_rows(sim, offset), bonds.bonds());
+  for (std::size_t b = 0; b < bonds.bonds(); ++b)
+    if (partners[b] != points.global_id[bonds.partner[b]])
+      file.fail("solid/bonds/partner_id", "the bonds differ from those this case builds");
+  ReadVisitor<D> whole(file);
+  sim.visit_state(*scattering_visitor<D>(sim, file, whole, offset));
 }
 
 }  // namespace

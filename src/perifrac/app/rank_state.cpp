@@ -163,11 +163,29 @@ class GatheringVisitor final : public StateVisitor<D> {
   StateVisitor<D>* file_;
 };
 
+// A state entry's element type and columns in the file (a vector: D doubles; a tensor: D x D).
+template <typename T>
+struct FileRows {
+  using Element = T;
+  static constexpr std::size_t columns = 1;
+};
+template <int D>
+struct FileRows<Vec<D>> {
+  using Element = double;
+  static constexpr std::size_t columns = D;
+};
+template <int D>
+struct FileRows<Mat<D>> {
+  using Element = double;
+  static constexpr std::size_t columns = D * D;
+};
+
 template <int D>
 class ScatteringVisitor final : public StateVisitor<D> {
  public:
-  ScatteringVisitor(const Simulation<D>& sim, StateVisitor<D>& file, std::vector<std::int64_t> offset)
-      : sim_(sim), file_(file), whole_offset_(std::move(offset)) {}
+  ScatteringVisitor(const Simulation<D>& sim, const CheckpointReader& file, StateVisitor<D>& whole,
+                    std::vector<std::int64_t> offset)
+      : sim_(sim), file_(file), whole_(whole), whole_offset_(std::move(offset)) {}
   void array(const std::string& n, std::vector<double>& v) override { pick(n, v); }
   void array(const std::string& n, std::vector<float>& v) override { pick(n, v); }
   void array(const std::string& n, std::vector<std::int64_t>& v) override { pick(n, v); }
@@ -175,10 +193,10 @@ class ScatteringVisitor final : public StateVisitor<D> {
   void array(const std::string& n, std::vector<std::uint8_t>& v) override { pick(n, v); }
   void array(const std::string& n, std::vector<Vec<D>>& v) override { pick(n, v); }
   void array(const std::string& n, std::vector<Mat<D>>& v) override { pick(n, v); }
-  void scalar(const std::string& n, double& value) override { file_.scalar(n, value); }
+  void scalar(const std::string& n, double& value) override { whole_.scalar(n, value); }
   void scalar(const std::string& n, std::int64_t& value) override {
     std::int64_t stored = value;
-    file_.scalar(n, stored);
+    whole_.scalar(n, stored);
     if (n == "solid/owned") {  // the whole store's count: this rank keeps its own
       if (stored != sim_.total_points()) throw std::runtime_error("the checkpoint holds another number of points");
       return;
@@ -187,44 +205,45 @@ class ScatteringVisitor final : public StateVisitor<D> {
   }
 
  private:
+  // Each rank reads its own rows of the file (its share: owned points, ghosts, images; its
+  // owned families' bond entries), not the whole file.
   template <typename T>
   void pick(const std::string& name, std::vector<T>& values) {
-    std::vector<T> whole;
-    file_.array(name, whole);
     if (is_replicated_array(name)) {
-      values = std::move(whole);
+      whole_.array(name, values);
       return;
     }
-    if (is_bond_array(name)) {
-      const BondFamilies& bonds = sim_.bonds();
-      if (whole.empty()) {  // not yet filled when it was written
+    using Element = typename FileRows<T>::Element;
+    constexpr std::size_t columns = FileRows<T>::columns;
+    const std::size_t stored = file_.rows(name, columns);
+    std::vector<CheckpointRowRun> runs;
+    std::size_t local_rows = values.size();
+    if (is_bond_array(name) || is_owned_array(name)) {
+      if (stored == 0) {  // not yet filled when it was written
         values.clear();
         return;
       }
-      if (whole.size() != static_cast<std::size_t>(whole_offset_.back()))
-        throw std::runtime_error("the checkpoint's " + name + " and bond offsets differ in number");
-      values.resize(bonds.bonds());
-      for (std::size_t k = 0; k < sim_.real_points(); ++k) {
-        const std::int64_t from = whole_offset_[sim_.serial_index(k)];
-        for (std::int64_t b = bonds.offset[k]; b < bonds.offset[k + 1]; ++b)
-          values[b] = whole[from + (b - bonds.offset[k])];
-      }
-      return;
+      const bool bonds = is_bond_array(name);
+      if (stored != static_cast<std::size_t>(bonds ? whole_offset_.back() : sim_.total_points()))
+        throw std::runtime_error("the checkpoint's " + name + " holds another number of rows than the case");
+      runs = bonds ? family_rows(sim_, whole_offset_) : share_rows(sim_, sim_.real_points());
+      local_rows = bonds ? sim_.bonds().bonds() : sim_.real_points();
+    } else {
+      if (stored != static_cast<std::size_t>(sim_.whole_points()))
+        throw std::runtime_error(name + ": the checkpoint holds another number of points");
+      runs = share_rows(sim_, values.size());  // ghosts too
     }
-    if (is_owned_array(name)) {
-      if (whole.empty()) {
-        values.clear();
-        return;
-      }
-      values.resize(sim_.real_points(), whole.front());
+    std::vector<Element> flat = file_.read_rows<Element>(name, std::move(runs), local_rows, columns);
+    if constexpr (std::is_same_v<Element, T>) {
+      values = std::move(flat);
+    } else {
+      values.resize(local_rows);
+      if (local_rows > 0) std::memcpy(values.front().data(), flat.data(), flat.size() * sizeof(double));
     }
-    const long rows = is_owned_array(name) ? sim_.total_points() : sim_.whole_points();
-    if (whole.size() != static_cast<std::size_t>(rows))
-      throw std::runtime_error(name + ": the checkpoint holds another number of points");
-    for (std::size_t k = 0; k < values.size(); ++k) values[k] = whole[sim_.serial_index(k)];  // ghosts too
   }
   const Simulation<D>& sim_;
-  StateVisitor<D>& file_;
+  const CheckpointReader& file_;
+  StateVisitor<D>& whole_;
   std::vector<std::int64_t> whole_offset_;
 };
 
@@ -236,9 +255,26 @@ std::unique_ptr<StateVisitor<D>> gathering_visitor(const Simulation<D>& sim, Sta
 }
 
 template <int D>
-std::unique_ptr<StateVisitor<D>> scattering_visitor(const Simulation<D>& sim, StateVisitor<D>& file,
-                                                    std::vector<std::int64_t> whole_offset) {
-  return std::make_unique<ScatteringVisitor<D>>(sim, file, std::move(whole_offset));
+std::unique_ptr<StateVisitor<D>> scattering_visitor(const Simulation<D>& sim, const CheckpointReader& file,
+                                                    StateVisitor<D>& whole, std::vector<std::int64_t> whole_offset) {
+  return std::make_unique<ScatteringVisitor<D>>(sim, file, whole, std::move(whole_offset));
+}
+
+template <int D>
+std::vector<CheckpointRowRun> share_rows(const Simulation<D>& sim, std::size_t rows) {
+  std::vector<CheckpointRowRun> runs(rows);
+  for (std::size_t k = 0; k < rows; ++k) runs[k] = {sim.serial_index(k), static_cast<std::int64_t>(k), 1};
+  return runs;
+}
+
+template <int D>
+std::vector<CheckpointRowRun> family_rows(const Simulation<D>& sim, const std::vector<std::int64_t>& whole_offset) {
+  const BondFamilies& bonds = sim.bonds();
+  std::vector<CheckpointRowRun> runs;
+  for (std::size_t k = 0; k < sim.real_points(); ++k)
+    if (const std::int64_t n = bonds.offset[k + 1] - bonds.offset[k]; n > 0)
+      runs.push_back({whole_offset[static_cast<std::size_t>(sim.serial_index(k))], bonds.offset[k], n});
+  return runs;
 }
 
 template <int D>
@@ -249,10 +285,14 @@ void gather_bonds(const Simulation<D>& sim, const std::vector<std::int64_t>& loc
 
 template std::unique_ptr<StateVisitor<2>> gathering_visitor<2>(const Simulation<2>&, StateVisitor<2>*);
 template std::unique_ptr<StateVisitor<3>> gathering_visitor<3>(const Simulation<3>&, StateVisitor<3>*);
-template std::unique_ptr<StateVisitor<2>> scattering_visitor<2>(const Simulation<2>&, StateVisitor<2>&,
-                                                                std::vector<std::int64_t>);
-template std::unique_ptr<StateVisitor<3>> scattering_visitor<3>(const Simulation<3>&, StateVisitor<3>&,
-                                                                std::vector<std::int64_t>);
+template std::unique_ptr<StateVisitor<2>> scattering_visitor<2>(const Simulation<2>&, const CheckpointReader&,
+                                                                StateVisitor<2>&, std::vector<std::int64_t>);
+template std::unique_ptr<StateVisitor<3>> scattering_visitor<3>(const Simulation<3>&, const CheckpointReader&,
+                                                                StateVisitor<3>&, std::vector<std::int64_t>);
+template std::vector<CheckpointRowRun> share_rows<2>(const Simulation<2>&, std::size_t);
+template std::vector<CheckpointRowRun> share_rows<3>(const Simulation<3>&, std::size_t);
+template std::vector<CheckpointRowRun> family_rows<2>(const Simulation<2>&, const std::vector<std::int64_t>&);
+template std::vector<CheckpointRowRun> family_rows<3>(const Simulation<3>&, const std::vector<std::int64_t>&);
 template void gather_bonds<2>(const Simulation<2>&, const std::vector<std::int64_t>&, std::vector<std::int64_t>&,
                               std::vector<std::int64_t>&);
 template void gather_bonds<3>(const Simulation<3>&, const std::vector<std::int64_t>&, std::vector<std::int64_t>&,

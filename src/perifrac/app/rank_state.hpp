@@ -1,15 +1,17 @@
 #pragma once
 // Checkpoints of a distributed run (app/checkpoint.cpp): the file is the one a serial run
 // writes, the whole store in its serial order, so that a run checkpointed at one rank
-// count restarts at any other. Writing, every rank hands its owned rows to rank 0, which
-// places them at their serial index; reading, every rank reads the whole file and keeps
-// the rows of its share (owned and ghosts) and its owned points' bond flags.
+// count restarts at any other. Writing without parallel HDF5, every rank hands its owned
+// rows to rank 0, which places them at their serial index (with it: parallel_checkpoint.hpp);
+// reading, every rank reads the rows of its share (owned, ghosts, images) and its owned
+// points' bond entries.
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "perifrac/app/simulation.hpp"
 #include "perifrac/app/state_visitor.hpp"
+#include "perifrac/io/checkpoint_file.hpp"
 
 namespace perifrac {
 
@@ -33,10 +35,19 @@ bool is_owned_array(const std::string& name);
 template <int D>
 std::unique_ptr<StateVisitor<D>> gathering_visitor(const Simulation<D>& sim, StateVisitor<D>* file);
 
-// Around the file's reader; `whole_offset` the stored bond offsets of the whole store.
+// Around the file's reader: each rank reads its own rows (read_rows) of the point and bond
+// arrays; `whole` (a reader of whole entries) the arrays every rank holds alike and the
+// scalars; `whole_offset` the stored bond offsets of the whole store.
 template <int D>
-std::unique_ptr<StateVisitor<D>> scattering_visitor(const Simulation<D>& sim, StateVisitor<D>& file,
-                                                    std::vector<std::int64_t> whole_offset);
+std::unique_ptr<StateVisitor<D>> scattering_visitor(const Simulation<D>& sim, const CheckpointReader& file,
+                                                    StateVisitor<D>& whole, std::vector<std::int64_t> whole_offset);
+
+// The file rows of this rank's first `rows` held points (their serial indices), one run each.
+template <int D>
+std::vector<CheckpointRowRun> share_rows(const Simulation<D>& sim, std::size_t rows);
+// The file rows of this rank's owned families: each at its whole offset.
+template <int D>
+std::vector<CheckpointRowRun> family_rows(const Simulation<D>& sim, const std::vector<std::int64_t>& whole_offset);
 
 // The whole store's bond offsets and partners by global id (rank 0 gets them; collective),
 // from this rank's partner ids in its CSR order.

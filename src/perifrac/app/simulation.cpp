@@ -269,11 +269,18 @@ void Simulation<D>::check_state() const {
                                                                points_.reference[bad][d]);
                                             return s;
                                           }());
+    // What drove it: a point thrown by its own bonds (the step too large for them) reads
+    // otherwise than one thrown by a load (fluid, crack pressure, contact, a boundary).
+    const std::string state = fmt::format(
+        "; damage {:.2f}, speed {:.3g} m/s, force density from its bonds {:.3g} N/m^3, from the other loads "
+        "(fluid, crack pressure, contact, boundaries) {:.3g} N/m^3 (the last evaluation's)",
+        points_.damage[bad], points_.velocity[bad].norm(), points_.internal_force[bad].norm(),
+        (points_.force[bad] - points_.internal_force[bad]).norm());
     problem.emplace(step_, time_, points_.global_id[bad],
                     (cause == 1 ? "position or velocity is not finite"
                                 : "moved more than one spacing in a step (time step too "
                                   "large or the model blew up)") +
-                        where);
+                        where + state);
   }
   agree_on_failure(problem ? &*problem : nullptr, bad >= 0 ? serial_index(static_cast<std::size_t>(bad)) : 0);
 }

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <bit>
 #include <numeric>
-#include <cstring>
+#include <limits>
 #include <vector>
 
 #include "perifrac/comm/communicator.hpp"
@@ -33,7 +33,7 @@ void add_vector(Fnv1a64& hash, const Vec<D>& v) {
 
 // The solid's part as 64-bit words, one record per owned point: id, position, velocity,
 // the count of intact partners and their ids, ascending (the CSR order follows the memory
-// order). A distributed run gathers every rank's records to rank 0.
+// order).
 template <int D>
 std::vector<std::uint64_t> solid_records(const Simulation<D>& sim) {
   const PointStore<D>& points = sim.points();
@@ -54,34 +54,68 @@ std::vector<std::uint64_t> solid_records(const Simulation<D>& sim) {
   return words;
 }
 
-// Every rank's records (rank 0; the others get nothing), as one list of words.
-std::vector<std::uint64_t> gathered(const std::vector<std::uint64_t>& mine) {
+// A distributed run's solid records in global-id order, without gathering them: each
+// rank cuts its sorted ids into runs of consecutive ids, the runs (a few per row of the
+// lattice at a cut) are all-gathered, and the hash is handed from rank to rank in the runs'
+// order, each adding its own records of a run (an id no rank holds lies between runs). The
+// value is that of the one stream of records taken in id order, as on one rank.
+struct IdRun {
+  std::int64_t first = 0, last = 0;
+  int rank = 0;
+};
+
+std::vector<IdRun> id_runs_of_all_ranks(const std::vector<std::int64_t>& sorted_ids) {
   const Communicator& comm = Communicator::world();
-  if (!comm.distributed()) return mine;
-  std::vector<char> bytes(mine.size() * sizeof(std::uint64_t));
-  std::memcpy(bytes.data(), mine.data(), bytes.size());
-  std::vector<std::uint64_t> all;
-  for (const std::vector<char>& part : comm.gather(bytes)) {
-    const std::size_t start = all.size();
-    all.resize(start + part.size() / sizeof(std::uint64_t));
-    std::memcpy(all.data() + start, part.data(), part.size());
+  std::vector<std::int64_t> mine;  // (first, last, rank) triples
+  for (std::size_t k = 0; k < sorted_ids.size(); ++k) {
+    if (k > 0 && sorted_ids[k] == sorted_ids[k - 1] + 1) {
+      mine[mine.size() - 2] = sorted_ids[k];
+      continue;
+    }
+    mine.insert(mine.end(), {sorted_ids[k], sorted_ids[k], comm.rank()});
   }
-  return all;
+  const std::vector<std::int64_t> all = comm.all_gather(mine);
+  std::vector<IdRun> runs;
+  for (std::size_t k = 0; k + 2 < all.size(); k += 3) runs.push_back({all[k], all[k + 1], static_cast<int>(all[k + 2])});
+  std::sort(runs.begin(), runs.end(), [](const IdRun& a, const IdRun& b) { return a.first < b.first; });
+  return runs;
 }
 
 }  // namespace
 
 template <int D>
 std::string state_hash(const Simulation<D>& sim) {
+  const Communicator& comm = Communicator::world();
   Fnv1a64 hash;
-  const std::vector<std::uint64_t> words = gathered(solid_records(sim));
+  const std::vector<std::uint64_t> words = solid_records(sim);
   std::vector<std::pair<std::int64_t, std::size_t>> starts;  // (id, first word) of each record
   for (std::size_t k = 0; k < words.size(); k += 1 + 2 * D + 1 + words[k + 2 * D + 1])
     starts.emplace_back(static_cast<std::int64_t>(words[k]), k);
   std::sort(starts.begin(), starts.end());
-  for (const auto& [id, k] : starts) {
-    const std::size_t length = 1 + 2 * D + 1 + words[k + 2 * D + 1];
-    for (std::size_t w = k; w < k + length; ++w) hash.add(words[w]);
+  std::size_t next = 0;  // the next of this rank's records to hash
+  const auto add_records_through = [&](std::int64_t last_id) {
+    for (; next < starts.size() && starts[next].first <= last_id; ++next) {
+      const std::size_t k = starts[next].second;
+      const std::size_t length = 1 + 2 * D + 1 + words[k + 2 * D + 1];
+      for (std::size_t w = k; w < k + length; ++w) hash.add(words[w]);
+    }
+  };
+  if (!comm.distributed()) {
+    add_records_through(std::numeric_limits<std::int64_t>::max());
+  } else {
+    std::vector<std::int64_t> ids(starts.size());
+    for (std::size_t r = 0; r < starts.size(); ++r) ids[r] = starts[r].first;
+    const std::vector<IdRun> runs = id_runs_of_all_ranks(ids);
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      if (runs[r].rank != comm.rank()) continue;
+      if (r > 0 && runs[r - 1].rank != comm.rank()) hash.resume(comm.receive_word(runs[r - 1].rank));
+      add_records_through(runs[r].last);
+      if (r + 1 < runs.size() && runs[r + 1].rank != comm.rank()) comm.send_word(hash.value(), runs[r + 1].rank);
+    }
+    // Rank 0 goes on with the fluid (the same on every rank).
+    const int last = runs.empty() ? 0 : runs.back().rank;
+    if (last != 0 && comm.rank() == last) comm.send_word(hash.value(), 0);
+    if (last != 0 && comm.root()) hash.resume(comm.receive_word(last));
   }
   if (const auto* fluid = sim.fluid()) {
     const FluidPoints<D>& fp = fluid->points();
@@ -92,8 +126,8 @@ std::string state_hash(const Simulation<D>& sim) {
       hash.add(fp.density[i]);
     }
   }
-  // Rank 0 hashed every rank's records; the others learn its value.
-  return Communicator::world().broadcast(fmt::format("{:016x}", hash.value()), 0);
+  // Rank 0 holds the whole stream's value; the others learn it.
+  return comm.broadcast(fmt::format("{:016x}", hash.value()), 0);
 }
 
 template std::string state_hash<2>(const Simulation<2>&);

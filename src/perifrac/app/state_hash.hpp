@@ -28,6 +28,9 @@ class Fnv1a64 {
   void add(std::int64_t value) { add(static_cast<std::uint64_t>(value)); }
   void add(double value);  // its IEEE-754 bit pattern (so -0.0 and 0.0 differ)
   std::uint64_t value() const { return hash_; }
+  // Continues a hash another rank began (state_hash of a distributed run): FNV-1a's whole
+  // state is its value.
+  void resume(std::uint64_t value) { hash_ = value; }
 
  private:
   std::uint64_t hash_ = 14695981039346656037ULL;

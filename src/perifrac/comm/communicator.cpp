@@ -170,6 +170,20 @@ void Communicator::exchange(const std::vector<int>& ranks, const std::vector<std
   MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
 }
 
+namespace {
+constexpr int kWordTag = 7;
+}
+
+void Communicator::send_word(std::uint64_t value, int to) const {
+  MPI_Send(&value, 1, MPI_UINT64_T, to, kWordTag, MPI_COMM_WORLD);
+}
+
+std::uint64_t Communicator::receive_word(int from) const {
+  std::uint64_t value = 0;
+  MPI_Recv(&value, 1, MPI_UINT64_T, from, kWordTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  return value;
+}
+
 void* Communicator::native() const {
   static MPI_Comm world_comm = MPI_COMM_WORLD;
   return started_ ? &world_comm : nullptr;
@@ -197,6 +211,8 @@ std::vector<std::int64_t> Communicator::all_gather(const std::vector<std::int64_
 void Communicator::all_gather_rows(void*, std::size_t, const std::vector<std::int64_t>&) const {}
 void Communicator::exchange(const std::vector<int>&, const std::vector<std::vector<char>>&,
                             std::vector<std::vector<char>>&) const {}
+void Communicator::send_word(std::uint64_t, int) const {}
+std::uint64_t Communicator::receive_word(int) const { return 0; }
 void* Communicator::native() const { return nullptr; }
 
 #endif

@@ -55,6 +55,10 @@ class Communicator {
   void exchange(const std::vector<int>& ranks, const std::vector<std::vector<char>>& sends,
                 std::vector<std::vector<char>>& receives) const;
 
+  // One word to one rank, and its receipt (blocking; a tag of their own, so that they never
+  // match the exchanges' messages): a value handed from rank to rank in turn.
+  void send_word(std::uint64_t value, int to) const;
+  std::uint64_t receive_word(int from) const;
   // The MPI_Comm (as a pointer to it) for libraries that take one (Zoltan); null when serial.
   void* native() const;
 

@@ -122,6 +122,14 @@ class CheckpointReader {
     return values[0];
   }
   std::string read_text(const std::string& name) const;
+  // The dataset's number of rows; `columns` must match as in read().
+  std::size_t rows(const std::string& name, std::size_t columns = 1) const;
+  // Part of a dataset (a distributed restart's share): `local_rows` rows of `columns`
+  // values, row-major, the file rows that `runs` name at their local rows, zero elsewhere.
+  // Throws InputError if a run reaches past the dataset's rows.
+  template <CheckpointElement T>
+  std::vector<T> read_rows(const std::string& name, std::vector<CheckpointRowRun> runs, std::size_t local_rows,
+                           std::size_t columns = 1) const;
 
   const std::string& path() const { return path_; }
   // Throws InputError(path, ...) "checkpoint dataset NAME: WHAT".

@@ -1,6 +1,7 @@
-// The checkpoint file written by every rank at once (checkpoint_file.hpp): MPI-IO through
-// parallel HDF5, each rank's rows placed by a hyperslab selection, the commit decided by
-// all ranks together. write_rows serves the serial writer too.
+// The checkpoint file by runs of rows (checkpoint_file.hpp): written by every rank at once
+// (MPI-IO through parallel HDF5, each rank's rows placed by a hyperslab selection, the commit
+// decided by all ranks together; write_rows serves the serial writer too), and read by each
+// rank for its own rows (read_rows).
 #include <algorithm>
 #include <filesystem>
 #include <stdexcept>
@@ -48,6 +49,36 @@ CheckpointWriter::CheckpointWriter(std::string path, const Communicator& comm)
   H5Pset_create_intermediate_group(link_properties_, 1);
 }
 
+namespace {
+
+// The file rows of `runs` (sorted by file row) selected in `space`, adjacent runs merged.
+void select_runs(hid_t space, const std::vector<CheckpointRowRun>& runs, std::size_t columns) {
+  H5Sselect_none(space);
+  const auto select = [&](std::int64_t first, std::int64_t rows) {
+    const hsize_t start[2] = {static_cast<hsize_t>(first), 0};
+    const hsize_t block[2] = {static_cast<hsize_t>(rows), static_cast<hsize_t>(columns)};
+    H5Sselect_hyperslab(space, H5S_SELECT_OR, start, nullptr, block, nullptr);
+  };
+  std::int64_t first = -1, length = 0;
+  for (const CheckpointRowRun& run : runs) {
+    if (run.rows <= 0) continue;
+    if (first >= 0 && first + length == run.file_row) {
+      length += run.rows;
+      continue;
+    }
+    if (length > 0) select(first, length);
+    first = run.file_row;
+    length = run.rows;
+  }
+  if (length > 0) select(first, length);
+}
+
+void sort_by_file_row(std::vector<CheckpointRowRun>& runs) {
+  std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return a.file_row < b.file_row; });
+}
+
+}  // namespace
+
 template <CheckpointElement T>
 void CheckpointWriter::write_rows(const std::string& name, const T* local, std::vector<CheckpointRowRun> runs,
                                   std::size_t total_rows, std::size_t columns) {
@@ -64,7 +95,7 @@ void CheckpointWriter::write_rows(const std::string& name, const T* local, std::
   if (!set.valid()) throw std::runtime_error("cannot create dataset '" + name + "' in '" + temp_ + "'");
   if (total_rows * columns == 0) return;  // the same on every rank
   // The rows in the file's order, packed, so that one selection of merged runs places them.
-  std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return a.file_row < b.file_row; });
+  sort_by_file_row(runs);
   std::size_t count = 0;
   for (const CheckpointRowRun& run : runs) count += static_cast<std::size_t>(run.rows);
   std::vector<T> packed(std::max<std::size_t>(count * columns, 1));
@@ -75,24 +106,7 @@ void CheckpointWriter::write_rows(const std::string& name, const T* local, std::
     at += n;
   }
   const Handle file_space(H5Dget_space(set.get()), H5Sclose);
-  H5Sselect_none(file_space.get());
-  const auto select = [&](std::int64_t first, std::int64_t rows) {
-    const hsize_t start[2] = {static_cast<hsize_t>(first), 0};
-    const hsize_t block[2] = {static_cast<hsize_t>(rows), static_cast<hsize_t>(columns)};
-    H5Sselect_hyperslab(file_space.get(), H5S_SELECT_OR, start, nullptr, block, nullptr);
-  };
-  std::int64_t first = -1, length = 0;
-  for (const CheckpointRowRun& run : runs) {
-    if (run.rows <= 0) continue;
-    if (first >= 0 && first + length == run.file_row) {
-      length += run.rows;
-      continue;
-    }
-    if (length > 0) select(first, length);
-    first = run.file_row;
-    length = run.rows;
-  }
-  if (length > 0) select(first, length);
+  select_runs(file_space.get(), runs, columns);
   const hsize_t elements = packed.size();
   const Handle memory(H5Screate_simple(1, &elements, nullptr), H5Sclose);
   if (count == 0) H5Sselect_none(memory.get());
@@ -140,9 +154,56 @@ std::uintmax_t CheckpointWriter::commit_parallel() {
   return std::stoull(outcome);
 }
 
+std::size_t CheckpointReader::rows(const std::string& name, std::size_t columns) const {
+  if (!has(name)) fail(name, "missing (a checkpoint of another case, or of another version?)");
+  const Handle set(H5Dopen2(file_, name.c_str(), H5P_DEFAULT), H5Dclose);
+  const Handle space(set.valid() ? H5Dget_space(set.get()) : -1, H5Sclose);
+  if (!space.valid()) fail(name, "cannot be opened");
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  hsize_t dims[2] = {0, 1};
+  if (rank < 1 || rank > 2 || H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0)
+    fail(name, "is not an array");
+  if ((rank == 1 ? 1 : dims[1]) != columns)
+    fail(name, "has " + std::to_string(rank == 1 ? 1 : dims[1]) + " columns, expected " + std::to_string(columns));
+  return static_cast<std::size_t>(dims[0]);
+}
+
+template <CheckpointElement T>
+std::vector<T> CheckpointReader::read_rows(const std::string& name, std::vector<CheckpointRowRun> runs,
+                                           std::size_t local_rows, std::size_t columns) const {
+  const std::size_t stored = rows(name, columns);
+  std::vector<T> values(local_rows * columns, T{});
+  sort_by_file_row(runs);
+  std::size_t count = 0;
+  for (const CheckpointRowRun& run : runs) {
+    if (run.file_row < 0 || static_cast<std::size_t>(run.file_row + run.rows) > stored ||
+        static_cast<std::size_t>(run.local_row + run.rows) > local_rows)
+      fail(name, "holds " + std::to_string(stored) + " rows, fewer than this case's (another case?)");
+    count += static_cast<std::size_t>(run.rows);
+  }
+  if (count == 0) return values;
+  const Handle set(H5Dopen2(file_, name.c_str(), H5P_DEFAULT), H5Dclose);
+  const Handle file_space(H5Dget_space(set.get()), H5Sclose);
+  select_runs(file_space.get(), runs, columns);
+  std::vector<T> packed(count * columns);
+  const hsize_t elements = packed.size();
+  const Handle memory(H5Screate_simple(1, &elements, nullptr), H5Sclose);
+  if (H5Dread(set.get(), native_type<T>(), memory.get(), file_space.get(), H5P_DEFAULT, packed.data()) < 0)
+    fail(name, "cannot be read (the file is damaged)");
+  std::size_t at = 0;  // the packed rows come in the file's order
+  for (const CheckpointRowRun& run : runs) {
+    const std::size_t n = static_cast<std::size_t>(run.rows) * columns;
+    std::copy_n(packed.begin() + static_cast<long>(at), n, values.begin() + static_cast<long>(run.local_row * columns));
+    at += n;
+  }
+  return values;
+}
+
 #define PERIFRAC_CHECKPOINT_ROWS(T)                                                                         \
   template void CheckpointWriter::write_rows<T>(const std::string&, const T*, std::vector<CheckpointRowRun>, \
-                                                std::size_t, std::size_t);
+                                                std::size_t, std::size_t);            \
+  template std::vector<T> CheckpointReader::read_rows<T>(const std::string&, std::vector<CheckpointRowRun>,  \
+                                                         std::size_t, std::size_t) const;
 PERIFRAC_CHECKPOINT_ROWS(double)
 PERIFRAC_CHECKPOINT_ROWS(float)
 PERIFRAC_CHECKPOINT_ROWS(std::int64_t)
