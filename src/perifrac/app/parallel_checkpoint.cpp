@@ -57,22 +57,6 @@ struct RankRows {
   }
 };
 
-template <typename T>
-struct Columns {
-  static constexpr std::size_t value = 1;
-  static const T* data(const std::vector<T>& v) { return v.data(); }
-};
-template <int D>
-struct Columns<Vec<D>> {
-  static constexpr std::size_t value = D;
-  static const double* data(const std::vector<Vec<D>>& v) { return v.empty() ? nullptr : v.front().data(); }
-};
-template <int D>
-struct Columns<Mat<D>> {
-  static constexpr std::size_t value = D * D;
-  static const double* data(const std::vector<Mat<D>>& v) { return v.empty() ? nullptr : v.front().data(); }
-};
-
 template <int D>
 class RowsVisitor final : public StateVisitor<D> {
  public:
@@ -103,8 +87,8 @@ class RowsVisitor final : public StateVisitor<D> {
  private:
   template <typename T>
   void put(const std::string& name, std::vector<T>& values) {
-    constexpr std::size_t columns = Columns<T>::value;
-    const auto* data = Columns<T>::data(values);
+    constexpr std::size_t columns = FileRows<T>::columns;
+    const auto* data = FileRows<T>::data(values);
     // Arrays every rank holds alike, and arrays not yet filled (empty on every rank).
     if (is_replicated_array(name) || ((is_bond_array(name) || is_owned_array(name)) && values.empty())) {
       file_.write(name, data, values.size(), columns);

@@ -163,23 +163,6 @@ class GatheringVisitor final : public StateVisitor<D> {
   StateVisitor<D>* file_;
 };
 
-// A state entry's element type and columns in the file (a vector: D doubles; a tensor: D x D).
-template <typename T>
-struct FileRows {
-  using Element = T;
-  static constexpr std::size_t columns = 1;
-};
-template <int D>
-struct FileRows<Vec<D>> {
-  using Element = double;
-  static constexpr std::size_t columns = D;
-};
-template <int D>
-struct FileRows<Mat<D>> {
-  using Element = double;
-  static constexpr std::size_t columns = D * D;
-};
-
 template <int D>
 class ScatteringVisitor final : public StateVisitor<D> {
  public:

@@ -30,6 +30,27 @@ bool is_replicated_array(const std::string& name);
 // list's build positions, empty until its first build).
 bool is_owned_array(const std::string& name);
 
+// A state entry's element type and columns in the file (a vector: D doubles; a tensor:
+// D x D, column-major), and its values as such elements.
+template <typename T>
+struct FileRows {
+  using Element = T;
+  static constexpr std::size_t columns = 1;
+  static const T* data(const std::vector<T>& v) { return v.data(); }
+};
+template <int D>
+struct FileRows<Vec<D>> {
+  using Element = double;
+  static constexpr std::size_t columns = D;
+  static const double* data(const std::vector<Vec<D>>& v) { return v.empty() ? nullptr : v.front().data(); }
+};
+template <int D>
+struct FileRows<Mat<D>> {
+  using Element = double;
+  static constexpr std::size_t columns = D * D;
+  static const double* data(const std::vector<Mat<D>>& v) { return v.empty() ? nullptr : v.front().data(); }
+};
+
 // Around the file's writer (`file`: rank 0's; null on the others). Collective: every rank
 // visits the same entries.
 template <int D>

@@ -275,7 +275,10 @@ void Simulation<D>::check_state() const {
         "; damage {:.2f}, speed {:.3g} m/s, force density from its bonds {:.3g} N/m^3, from the other loads "
         "(fluid, crack pressure, contact, boundaries) {:.3g} N/m^3 (the last evaluation's)",
         points_.damage[bad], points_.velocity[bad].norm(), points_.internal_force[bad].norm(),
-        (points_.force[bad] - points_.internal_force[bad]).norm());
+        (points_.force[bad] - points_.internal_force[bad]).norm()) +
+        (crack_flow_ ? fmt::format(", its crack cells' largest pressure {:.3g} Pa",
+                                   crack_flow_->point_pressure(points_.size())[static_cast<std::size_t>(bad)])
+                     : std::string());
     problem.emplace(step_, time_, points_.global_id[bad],
                     (cause == 1 ? "position or velocity is not finite"
                                 : "moved more than one spacing in a step (time step too "

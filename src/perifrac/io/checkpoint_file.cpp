@@ -204,8 +204,7 @@ bool CheckpointReader::has(const std::string& name) const {
   }
 }
 
-template <CheckpointElement T>
-std::vector<T> CheckpointReader::read(const std::string& name, std::size_t columns) const {
+std::size_t CheckpointReader::rows(const std::string& name, std::size_t columns) const {
   if (!has(name)) fail(name, "missing (a checkpoint of another case, or of another version?)");
   const Handle set(H5Dopen2(file_, name.c_str(), H5P_DEFAULT), H5Dclose);
   const Handle space(set.valid() ? H5Dget_space(set.get()) : -1, H5Sclose);
@@ -215,11 +214,16 @@ std::vector<T> CheckpointReader::read(const std::string& name, std::size_t colum
   if (rank < 1 || rank > 2 || H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0)
     fail(name, "is not an array");
   if ((rank == 1 ? 1 : dims[1]) != columns)
-    fail(name, "has " + std::to_string(rank == 1 ? 1 : dims[1]) + " columns, expected " +
-                   std::to_string(columns));
-  std::vector<T> values(static_cast<std::size_t>(dims[0]) * columns);
-  if (!values.empty() &&
-      H5Dread(set.get(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+    fail(name, "has " + std::to_string(rank == 1 ? 1 : dims[1]) + " columns, expected " + std::to_string(columns));
+  return static_cast<std::size_t>(dims[0]);
+}
+
+template <CheckpointElement T>
+std::vector<T> CheckpointReader::read(const std::string& name, std::size_t columns) const {
+  std::vector<T> values(rows(name, columns) * columns);
+  if (values.empty()) return values;
+  const Handle set(H5Dopen2(file_, name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (H5Dread(set.get(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
     fail(name, "cannot be read (the file is damaged)");
   return values;
 }

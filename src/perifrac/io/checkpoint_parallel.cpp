@@ -154,20 +154,6 @@ std::uintmax_t CheckpointWriter::commit_parallel() {
   return std::stoull(outcome);
 }
 
-std::size_t CheckpointReader::rows(const std::string& name, std::size_t columns) const {
-  if (!has(name)) fail(name, "missing (a checkpoint of another case, or of another version?)");
-  const Handle set(H5Dopen2(file_, name.c_str(), H5P_DEFAULT), H5Dclose);
-  const Handle space(set.valid() ? H5Dget_space(set.get()) : -1, H5Sclose);
-  if (!space.valid()) fail(name, "cannot be opened");
-  const int rank = H5Sget_simple_extent_ndims(space.get());
-  hsize_t dims[2] = {0, 1};
-  if (rank < 1 || rank > 2 || H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0)
-    fail(name, "is not an array");
-  if ((rank == 1 ? 1 : dims[1]) != columns)
-    fail(name, "has " + std::to_string(rank == 1 ? 1 : dims[1]) + " columns, expected " + std::to_string(columns));
-  return static_cast<std::size_t>(dims[0]);
-}
-
 template <CheckpointElement T>
 std::vector<T> CheckpointReader::read_rows(const std::string& name, std::vector<CheckpointRowRun> runs,
                                            std::size_t local_rows, std::size_t columns) const {
