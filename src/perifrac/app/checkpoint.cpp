@@ -188,7 +188,7 @@ std::uintmax_t write_checkpoint(const Simulation<D>& sim, const std::string& cas
   if (sim.distributed() && CheckpointWriter::parallel_io()) {
     CheckpointWriter file(path, Communicator::world());
     write_header(file);
-    write_distributed_state(sim, file);
+    write_distributed_state(sim, file, partner_ids(sim));
     write_output_state(file, output);
     return file.commit();
   }

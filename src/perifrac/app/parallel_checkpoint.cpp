@@ -24,10 +24,8 @@ struct RankRows {
     const Communicator& comm = Communicator::world();
     const std::size_t real = sim.real_points();
     const long total = sim.total_points(), whole = sim.whole_points();
-    for (std::size_t k = 0; k < real; ++k) {
-      points.push_back({sim.serial_index(k), static_cast<std::int64_t>(k), 1});
-      owned.push_back(points.back());
-    }
+    owned = share_rows(sim, real);
+    points = owned;
     // A mirror image may be held by several ranks (the same bits on each): the highest of
     // them writes it.
     std::vector<double> holder(static_cast<std::size_t>(whole - total), 0.0);
@@ -51,9 +49,7 @@ struct RankRows {
     comm.sum(sizes);
     whole_offset.assign(sizes.size() + 1, 0);
     for (std::size_t i = 0; i < sizes.size(); ++i) whole_offset[i + 1] = whole_offset[i] + sizes[i];
-    for (std::size_t k = 0; k < real; ++k)
-      if (const std::int64_t n = families.offset[k + 1] - families.offset[k]; n > 0)
-        bonds.push_back({whole_offset[static_cast<std::size_t>(sim.serial_index(k))], families.offset[k], n});
+    bonds = family_rows(sim, whole_offset);
   }
 };
 
@@ -120,20 +116,18 @@ class RowsVisitor final : public StateVisitor<D> {
 }  // namespace
 
 template <int D>
-void write_distributed_state(const Simulation<D>& sim, CheckpointWriter& file) {
+void write_distributed_state(const Simulation<D>& sim, CheckpointWriter& file,
+                             const std::vector<std::int64_t>& partner_ids) {
   const RankRows<D> rows(sim);
   RowsVisitor<D> visitor(sim, file, rows);
   auto& state = const_cast<Simulation<D>&>(sim);  // the visitor only reads what it is handed
   state.visit_state(visitor);
   file.write("solid/bonds/offset", rows.whole_offset);
-  const BondFamilies& bonds = sim.bonds();
-  std::vector<std::int64_t> partner_ids(bonds.partner.size());
-  for (std::size_t k = 0; k < partner_ids.size(); ++k) partner_ids[k] = sim.points().global_id[bonds.partner[k]];
   file.write_rows("solid/bonds/partner_id", partner_ids.data(), rows.bonds,
                   static_cast<std::size_t>(rows.whole_offset.back()));
 }
 
-template void write_distributed_state<2>(const Simulation<2>&, CheckpointWriter&);
-template void write_distributed_state<3>(const Simulation<3>&, CheckpointWriter&);
+template void write_distributed_state<2>(const Simulation<2>&, CheckpointWriter&, const std::vector<std::int64_t>&);
+template void write_distributed_state<3>(const Simulation<3>&, CheckpointWriter&, const std::vector<std::int64_t>&);
 
 }  // namespace perifrac

@@ -156,6 +156,10 @@ std::uintmax_t CheckpointWriter::commit() {
                              (injected ? " (injected by PERIFRAC_FAIL_WRITE)" : " (disk full?)") +
                              "; the previous checkpoint, if any, is kept");
   }
+  return rename_into_place();
+}
+
+std::uintmax_t CheckpointWriter::rename_into_place() {
   // fsync before the rename: a checkpoint is what a preempted run restarts from, so it must
   // survive the machine going down too, not only the process (unlike frames, atomic_file.cpp).
   fsync_path(temp_, false);

@@ -88,6 +88,9 @@ class CheckpointWriter {
   std::int64_t create_set(const std::string& name, std::int64_t type, std::size_t rows, std::size_t columns,
                           std::int64_t creation = 0);
   std::uintmax_t commit_parallel();
+  // The closed temporary fsynced and renamed over the target (the folder fsynced); its size.
+  // Throws, the temporary removed, if the rename fails.
+  std::uintmax_t rename_into_place();
   // Throws on a serial writer; a parallel one keeps the first error for commit().
   void fail_write(const std::string& what);
   const Communicator* comm_ = nullptr;  // a parallel writer's

@@ -135,17 +135,10 @@ std::uintmax_t CheckpointWriter::commit_parallel() {
                           : (deferred_error_.empty() ? "writing it failed on a rank (disk full?)" : deferred_error_)) +
                 "; the previous checkpoint, if any, is kept";
     } else {
-      fsync_path(temp_, false);
-      const std::uintmax_t size = fs::file_size(temp_, ec);
-      fs::rename(temp_, path_, ec);
-      if (ec) {
-        std::error_code ignored;
-        fs::remove(temp_, ignored);
-        outcome = "!cannot rename '" + temp_ + "' to '" + path_ + "': " + ec.message();
-      } else {
-        const fs::path parent = fs::path(path_).parent_path();
-        fsync_path(parent.empty() ? "." : parent.string(), true);
-        outcome = std::to_string(size);
+      try {
+        outcome = std::to_string(rename_into_place());
+      } catch (const std::runtime_error& error) {
+        outcome = std::string("!") + error.what();
       }
     }
   }
